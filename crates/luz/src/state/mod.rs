@@ -8,6 +8,7 @@ pub mod arrays;
 pub mod current;
 pub mod pixel_ops;
 pub mod raster;
+pub mod raster_pos;
 pub mod textures;
 pub mod transform;
 
@@ -110,6 +111,10 @@ pub struct State {
     /// glDrawBuffer / glReadBuffer.
     pub draw_buffer: u32,
     pub read_buffer: u32,
+    pub raster_pos: raster_pos::RasterPos,
+    pub pixel_zoom: raster_pos::PixelZoom,
+    pub pixel_transfer: luz_pixel::PixelTransfer,
+    pub pixel_maps: luz_pixel::PixelMaps,
 }
 
 impl State {
@@ -137,6 +142,10 @@ impl State {
             sample_coverage: false,
             sample_coverage_value: 1.0,
             sample_coverage_invert: false,
+            raster_pos: Default::default(),
+            pixel_zoom: Default::default(),
+            pixel_transfer: Default::default(),
+            pixel_maps: Default::default(),
             draw_buffer: buf,
             read_buffer: buf,
         }

@@ -10,9 +10,6 @@
 //! them rather than drawing something silently wrong. They arrive with a later issue.
 //!
 //! - Raster position (section 2.13): glRasterPos{2,3,4}{s,i,f,d}[v], glWindowPos{2,3}{s,i,f,d}[v].
-//! - Pixel rectangles and bitmaps (sections 3.6, 3.7, 4.3.3): glDrawPixels, glCopyPixels,
-//!   glBitmap, glPixelZoom, glPixelTransferf, glPixelTransferi, glPixelMapfv, glPixelMapuiv,
-//!   glPixelMapusv, glGetPixelMapfv, glGetPixelMapuiv, glGetPixelMapusv.
 //! - Evaluators (section 5.1): glMap1f, glMap1d, glMap2f, glMap2d, glMapGrid1f, glMapGrid1d,
 //!   glMapGrid2f, glMapGrid2d, glEvalCoord{1,2}{f,d}[v], glEvalPoint1, glEvalPoint2,
 //!   glEvalMesh1, glEvalMesh2, glGetMapiv, glGetMapfv, glGetMapdv.
@@ -99,21 +96,6 @@ absent!(glWindowPos3sv(v: *const i16));
 absent!(glWindowPos3iv(v: *const i32));
 absent!(glWindowPos3fv(v: *const f32));
 absent!(glWindowPos3dv(v: *const f64));
-
-// ---- pixel rectangles and bitmaps (sections 3.6, 3.7, 4.3.3) ----
-
-absent!(glDrawPixels(width: i32, height: i32, format: u32, ty: u32, pixels: *const c_void));
-absent!(glCopyPixels(x: i32, y: i32, width: i32, height: i32, ty: u32));
-absent!(glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: *const u8));
-absent!(glPixelZoom(xfactor: f32, yfactor: f32));
-absent!(glPixelTransferf(pname: u32, param: f32));
-absent!(glPixelTransferi(pname: u32, param: i32));
-absent!(glPixelMapfv(map: u32, mapsize: i32, values: *const f32));
-absent!(glPixelMapuiv(map: u32, mapsize: i32, values: *const u32));
-absent!(glPixelMapusv(map: u32, mapsize: i32, values: *const u16));
-absent!(glGetPixelMapfv(map: u32, values: *mut f32));
-absent!(glGetPixelMapuiv(map: u32, values: *mut u32));
-absent!(glGetPixelMapusv(map: u32, values: *mut u16));
 
 // ---- evaluators (section 5.1) ----
 

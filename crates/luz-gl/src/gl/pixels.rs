@@ -130,3 +130,28 @@ pub extern "C" fn glRenderMode(mode: u32) -> i32 {
         }
     })
 }
+
+/// Pixel rectangle entry points not wired to the engine yet: each records
+/// GL_INVALID_OPERATION and changes nothing.
+macro_rules! pending {
+    ($name:ident ( $($a:ident : $t:ty),* )) => {
+        #[no_mangle]
+        #[allow(unused_variables)]
+        pub extern "C" fn $name($($a: $t),*) {
+            crate::error(GlError::InvalidOperation);
+        }
+    };
+}
+
+pending!(glDrawPixels(width: i32, height: i32, format: u32, ty: u32, pixels: *const c_void));
+pending!(glCopyPixels(x: i32, y: i32, width: i32, height: i32, ty: u32));
+pending!(glBitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: *const u8));
+pending!(glPixelZoom(xfactor: f32, yfactor: f32));
+pending!(glPixelTransferf(pname: u32, param: f32));
+pending!(glPixelTransferi(pname: u32, param: i32));
+pending!(glPixelMapfv(map: u32, mapsize: i32, values: *const f32));
+pending!(glPixelMapuiv(map: u32, mapsize: i32, values: *const u32));
+pending!(glPixelMapusv(map: u32, mapsize: i32, values: *const u16));
+pending!(glGetPixelMapfv(map: u32, values: *mut f32));
+pending!(glGetPixelMapuiv(map: u32, values: *mut u32));
+pending!(glGetPixelMapusv(map: u32, values: *mut u16));

@@ -39,6 +39,8 @@ const KNOWN: &[(&str, &[&str])] = &[
     ("GL_EXT_copy_texture", &["glCopyTexImage1DEXT", "glCopyTexImage2DEXT", "glCopyTexSubImage1DEXT", "glCopyTexSubImage2DEXT", "glCopyTexSubImage3DEXT"]),
     ("GL_EXT_subtexture", &["glTexSubImage1DEXT", "glTexSubImage2DEXT"]),
     ("GL_EXT_packed_pixels", &[]),
+    ("GL_ARB_window_pos", &["glWindowPos2sARB", "glWindowPos2fvARB", "glWindowPos3dARB", "glWindowPos3ivARB"]),
+    ("GL_MESA_window_pos", &["glWindowPos2iMESA", "glWindowPos3fvMESA", "glWindowPos4dMESA", "glWindowPos4svMESA"]),
 ];
 
 fn advertised() -> Vec<String> {

@@ -80,6 +80,7 @@ fn enable_caps(units: usize) -> Vec<(Cap, Option<usize>)> {
 fn restore(to: &mut State, from: &State, mask: u32) {
     if mask & gl::CURRENT_BIT != 0 {
         to.current = from.current;
+        to.raster_pos = from.raster_pos;
     }
     if mask & gl::POINT_BIT != 0 {
         let (f, t) = (&from.raster, &mut to.raster);

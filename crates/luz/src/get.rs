@@ -22,7 +22,7 @@
 //! Invariants: no query changes state; every query is GL_INVALID_OPERATION between glBegin and
 //! glEnd; a name luz has no state for is GL_INVALID_ENUM, so luz never answers with a value it
 //! does not hold. The imaging subset (the colour matrix) is not exposed (no GL_ARB_imaging), so
-//! its names are GL_INVALID_ENUM, as on Mesa. Raster position, pixel transfer, pixel maps,
+//! its names are GL_INVALID_ENUM, as on Mesa. Pixel transfer, pixel maps,
 //! evaluator grids, selection and feedback have no commands in luz yet (absent.rs): their
 //! queries report the state tables' initial values, which is the state those commands would
 //! leave untouched.
@@ -272,13 +272,6 @@ fn constant(pname: u32) -> Option<GetValue> {
         | gl::INDEX_ARRAY_COUNT_EXT
         | gl::TEXTURE_COORD_ARRAY_COUNT_EXT
         | gl::EDGE_FLAG_ARRAY_COUNT_EXT => int(0),
-        // The raster position (table 6.5) while glRasterPos is absent: its initial state.
-        gl::CURRENT_RASTER_POSITION => Some(GetValue::Floats(vec![0.0, 0.0, 0.0, 1.0])),
-        gl::CURRENT_RASTER_DISTANCE => Some(GetValue::float1(0.0)),
-        gl::CURRENT_RASTER_COLOR => Some(GetValue::Normalized(vec![1.0; 4])),
-        gl::CURRENT_RASTER_INDEX => Some(GetValue::float1(1.0)),
-        gl::CURRENT_RASTER_TEXTURE_COORDS => Some(GetValue::Floats(vec![0.0, 0.0, 0.0, 1.0])),
-        gl::CURRENT_RASTER_POSITION_VALID => Some(GetValue::bool1(true)),
         // Pixel transfer, zoom and maps (tables 6.23-6.24) while their commands are absent.
         gl::MAP_COLOR | gl::MAP_STENCIL => Some(GetValue::bool1(false)),
         gl::INDEX_SHIFT | gl::INDEX_OFFSET => int(0),
@@ -413,6 +406,16 @@ impl Context {
             gl::CURRENT_NORMAL => GetValue::normalized(&s.current.normal.to_array()),
             gl::CURRENT_FOG_COORD => GetValue::float1(s.current.fog_coord),
             gl::EDGE_FLAG => GetValue::bool1(s.current.edge_flag),
+            gl::CURRENT_RASTER_POSITION => {
+                let rp = &s.raster_pos;
+                GetValue::floats(&[rp.window[0], rp.window[1], rp.window[2], rp.clip_w])
+            }
+            gl::CURRENT_RASTER_DISTANCE => GetValue::float1(s.raster_pos.distance),
+            gl::CURRENT_RASTER_COLOR => GetValue::normalized(&s.raster_pos.color),
+            gl::CURRENT_RASTER_SECONDARY_COLOR => GetValue::normalized(&s.raster_pos.secondary_color),
+            gl::CURRENT_RASTER_INDEX => GetValue::float1(s.raster_pos.index),
+            gl::CURRENT_RASTER_TEXTURE_COORDS => GetValue::floats(&s.raster_pos.tex_coords[unit]),
+            gl::CURRENT_RASTER_POSITION_VALID => GetValue::bool1(s.raster_pos.valid),
             // ---- vertex arrays (tables 6.6, 6.8) ----
             gl::CLIENT_ACTIVE_TEXTURE => GetValue::enum1(gl::TEXTURE0 + client_unit as u32),
             gl::ARRAY_BUFFER_BINDING => GetValue::int(s.arrays.array_buffer_name as i64),

@@ -29,6 +29,7 @@ pub mod limits;
 pub mod list;
 pub mod pipeline;
 pub mod pixels;
+mod raster_pos;
 pub mod shared;
 pub mod state;
 pub mod textures;

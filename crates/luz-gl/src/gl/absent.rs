@@ -9,7 +9,6 @@
 //! glEnd (glEvalCoord, glEvalPoint) record GL_INVALID_OPERATION there too: luz says it lacks
 //! them rather than drawing something silently wrong. They arrive with a later issue.
 //!
-//! - Raster position (section 2.13): glRasterPos{2,3,4}{s,i,f,d}[v], glWindowPos{2,3}{s,i,f,d}[v].
 //! - Evaluators (section 5.1): glMap1f, glMap1d, glMap2f, glMap2d, glMapGrid1f, glMapGrid1d,
 //!   glMapGrid2f, glMapGrid2d, glEvalCoord{1,2}{f,d}[v], glEvalPoint1, glEvalPoint2,
 //!   glEvalMesh1, glEvalMesh2, glGetMapiv, glGetMapfv, glGetMapdv.
@@ -53,49 +52,6 @@ macro_rules! absent {
         }
     };
 }
-
-// ---- raster position (section 2.13) ----
-
-absent!(glRasterPos2s(x: i16, y: i16));
-absent!(glRasterPos2i(x: i32, y: i32));
-absent!(glRasterPos2f(x: f32, y: f32));
-absent!(glRasterPos2d(x: f64, y: f64));
-absent!(glRasterPos3s(x: i16, y: i16, z: i16));
-absent!(glRasterPos3i(x: i32, y: i32, z: i32));
-absent!(glRasterPos3f(x: f32, y: f32, z: f32));
-absent!(glRasterPos3d(x: f64, y: f64, z: f64));
-absent!(glRasterPos4s(x: i16, y: i16, z: i16, w: i16));
-absent!(glRasterPos4i(x: i32, y: i32, z: i32, w: i32));
-absent!(glRasterPos4f(x: f32, y: f32, z: f32, w: f32));
-absent!(glRasterPos4d(x: f64, y: f64, z: f64, w: f64));
-absent!(glRasterPos2sv(v: *const i16));
-absent!(glRasterPos2iv(v: *const i32));
-absent!(glRasterPos2fv(v: *const f32));
-absent!(glRasterPos2dv(v: *const f64));
-absent!(glRasterPos3sv(v: *const i16));
-absent!(glRasterPos3iv(v: *const i32));
-absent!(glRasterPos3fv(v: *const f32));
-absent!(glRasterPos3dv(v: *const f64));
-absent!(glRasterPos4sv(v: *const i16));
-absent!(glRasterPos4iv(v: *const i32));
-absent!(glRasterPos4fv(v: *const f32));
-absent!(glRasterPos4dv(v: *const f64));
-absent!(glWindowPos2s(x: i16, y: i16));
-absent!(glWindowPos2i(x: i32, y: i32));
-absent!(glWindowPos2f(x: f32, y: f32));
-absent!(glWindowPos2d(x: f64, y: f64));
-absent!(glWindowPos3s(x: i16, y: i16, z: i16));
-absent!(glWindowPos3i(x: i32, y: i32, z: i32));
-absent!(glWindowPos3f(x: f32, y: f32, z: f32));
-absent!(glWindowPos3d(x: f64, y: f64, z: f64));
-absent!(glWindowPos2sv(v: *const i16));
-absent!(glWindowPos2iv(v: *const i32));
-absent!(glWindowPos2fv(v: *const f32));
-absent!(glWindowPos2dv(v: *const f64));
-absent!(glWindowPos3sv(v: *const i16));
-absent!(glWindowPos3iv(v: *const i32));
-absent!(glWindowPos3fv(v: *const f32));
-absent!(glWindowPos3dv(v: *const f64));
 
 // ---- evaluators (section 5.1) ----
 

@@ -6,6 +6,7 @@ pub mod get;
 pub mod immediate;
 pub mod misc;
 pub mod pixels;
+pub mod raster_pos;
 pub mod state;
 pub mod texture;
 pub mod transform;

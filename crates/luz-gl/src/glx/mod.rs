@@ -19,6 +19,7 @@
 
 pub mod config;
 pub mod xlib;
+mod xfont;
 
 use crate::{current_ptr, guard, set_current_ptr, thread_tag, GlContext, Surface};
 use config::{Config, Request, VisualDesc};
@@ -1439,28 +1440,11 @@ pub extern "C" fn glXWaitX() {
     })
 }
 
-/// glXUseXFont: luz has no glBitmap yet, so the `count` display lists from `list_base` are
-/// made empty (a later issue fills them with the font's glyphs).
+/// glXUseXFont (section 3.3.11): display lists of the font's glyphs as glBitmap calls
+/// ([`xfont`]).
 #[no_mangle]
-pub extern "C" fn glXUseXFont(_font: Xid, first: c_int, count: c_int, list_base: c_int) {
-    guard((), || {
-        if current_glx().is_none() || count <= 0 || first < 0 {
-            return;
-        }
-        crate::with_ctx(|c| {
-            for i in 0..count.min(65536) {
-                let name = (list_base as u32).wrapping_add(i as u32);
-                if name == 0 {
-                    continue;
-                }
-                let r = c.engine.new_list(name, luz::list::ListMode::Compile).and_then(|_| c.engine.end_list());
-                if let Err(e) = r {
-                    c.engine.record_error(e);
-                    return;
-                }
-            }
-        });
-    })
+pub extern "C" fn glXUseXFont(font: Xid, first: c_int, count: c_int, list_base: c_int) {
+    guard((), || xfont::use_x_font(font, first, count, list_base))
 }
 
 // ---- Function addresses (section 3.3.12) ----

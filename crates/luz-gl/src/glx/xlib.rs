@@ -17,6 +17,7 @@ pub type Bool = c_int;
 pub const TRUE_COLOR: c_int = 4;
 pub const Z_PIXMAP: c_int = 2;
 pub const LSB_FIRST: c_int = 0;
+pub const XY_PIXMAP: c_int = 1;
 pub const VISUAL_SCREEN_MASK: c_long = 0x2;
 pub const VISUAL_ID_MASK: c_long = 0x1;
 /// Core X error codes.
@@ -119,6 +120,46 @@ pub struct XShmSegmentInfo {
     pub read_only: Bool,
 }
 
+/// One glyph's metrics (X11/Xlib.h `XCharStruct`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct XCharStruct {
+    pub lbearing: i16,
+    pub rbearing: i16,
+    pub width: i16,
+    pub ascent: i16,
+    pub descent: i16,
+    pub attributes: u16,
+}
+
+/// A font's metrics as XQueryFont returns them (X11/Xlib.h `XFontStruct`).
+#[repr(C)]
+pub struct XFontStruct {
+    pub ext_data: *mut c_void,
+    pub fid: Xid,
+    pub direction: c_uint,
+    pub min_char_or_byte2: c_uint,
+    pub max_char_or_byte2: c_uint,
+    pub min_byte1: c_uint,
+    pub max_byte1: c_uint,
+    pub all_chars_exist: Bool,
+    pub default_char: c_uint,
+    pub n_properties: c_int,
+    pub properties: *mut c_void,
+    pub min_bounds: XCharStruct,
+    pub max_bounds: XCharStruct,
+    pub per_char: *mut XCharStruct,
+    pub ascent: c_int,
+    pub descent: c_int,
+}
+
+/// A 16-bit character for XDrawString16: `byte1` is the high byte.
+#[repr(C)]
+pub struct XChar2b {
+    pub byte1: u8,
+    pub byte2: u8,
+}
+
 pub type ErrorHandler = Option<unsafe extern "C" fn(*mut Display, *mut XErrorEvent) -> c_int>;
 
 /// Xlib's entry points, resolved by name.
@@ -155,6 +196,14 @@ pub struct Xlib {
     pub next_request: unsafe extern "C" fn(*mut Display) -> c_ulong,
     pub display_string: unsafe extern "C" fn(*mut Display) -> *mut c_char,
     pub shm: Option<Shm>,
+    // For glXUseXFont (xfont.rs).
+    pub query_font: unsafe extern "C" fn(*mut Display, Xid) -> *mut XFontStruct,
+    pub free_font_info: unsafe extern "C" fn(*mut *mut c_char, *mut XFontStruct, c_int) -> c_int,
+    pub set_font: unsafe extern "C" fn(*mut Display, Gc, Xid) -> c_int,
+    pub set_foreground: unsafe extern "C" fn(*mut Display, Gc, c_ulong) -> c_int,
+    pub fill_rectangle: unsafe extern "C" fn(*mut Display, Xid, Gc, c_int, c_int, c_uint, c_uint) -> c_int,
+    pub draw_string16: unsafe extern "C" fn(*mut Display, Xid, Gc, c_int, c_int, *const XChar2b, c_int) -> c_int,
+    pub get_image: unsafe extern "C" fn(*mut Display, Xid, c_int, c_int, c_uint, c_uint, c_ulong, c_int) -> *mut XImage,
 }
 
 /// MIT-SHM from libXext.
@@ -255,6 +304,13 @@ fn load() -> Option<Xlib> {
             next_request: sym(lib, b"XNextRequest\0")?,
             display_string: sym(lib, b"XDisplayString\0")?,
             shm,
+            query_font: sym(lib, b"XQueryFont\0")?,
+            free_font_info: sym(lib, b"XFreeFontInfo\0")?,
+            set_font: sym(lib, b"XSetFont\0")?,
+            set_foreground: sym(lib, b"XSetForeground\0")?,
+            fill_rectangle: sym(lib, b"XFillRectangle\0")?,
+            draw_string16: sym(lib, b"XDrawString16\0")?,
+            get_image: sym(lib, b"XGetImage\0")?,
         })
     }
 }

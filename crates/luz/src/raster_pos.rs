@@ -15,8 +15,12 @@
 //!   the other values undefined and Mesa keeps them;
 //! - the window coordinates come from the viewport and depth range (section 2.11.1), the fourth
 //!   value is the clip-space w (a w of 0 divides by 1, as Mesa);
-//! - the colours are the front ones (Mesa's raster position ignores two-sided lighting); lit,
-//!   the secondary colour's alpha is 1, as Mesa has it (the draw path's 0 never shows there);
+//! - the colours are the front ones (Mesa's raster position ignores two-sided lighting), clamped
+//!   to [0, 1] as every vertex colour is (section 2.14.6; Mesa leaves unlit ones unclamped); lit,
+//!   the secondary colour's alpha is 1, as Mesa has it (the draw path's 0 never shows there).
+//!   Mesa lights the raster position with the object-space point against eye-space lights; luz
+//!   uses the eye-space point, as the spec and the draw path do (they agree when the modelview
+//!   is the identity);
 //! - the texture coordinates of every unit, enabled or not, are the current ones through that
 //!   unit's texgen and texture matrix (section 2.11.4), as Mesa computes them;
 //! - the distance is the current fog coordinate when GL_FOG_COORDINATE_SOURCE is
@@ -25,9 +29,12 @@
 //!
 //! glWindowPos takes x, y as they are and maps z, clamped to [0, 1], through the depth range;
 //! w is 1 (GL_MESA_window_pos may give another) and the position is always valid. Colours are
-//! the current ones clamped, texture coordinates and index the current ones: no lighting, no
+//! the current ones clamped, texture coordinates the current ones: no lighting, no
 //! texgen, no texture matrix. The distance is the fog coordinate when the fog coordinate source
 //! is GL_FOG_COORDINATE, else 0.
+//!
+//! luz has only RGBA mode: the raster index (a colour-index-mode value) stays as it is, as on
+//! Mesa.
 //!
 //! Both are illegal between glBegin and glEnd and change nothing then.
 
@@ -96,7 +103,6 @@ impl Context {
             *tc = st.transform.texture[u].top().transform(t[0]).to_array();
         }
 
-        let index = st.current.index;
         let rp = &mut self.state.raster_pos;
         rp.valid = true;
         rp.window = window;
@@ -104,7 +110,6 @@ impl Context {
         rp.distance = distance;
         rp.color = color;
         rp.secondary_color = secondary_color;
-        rp.index = index;
         rp.tex_coords = tex_coords;
         Ok(())
     }
@@ -132,7 +137,6 @@ impl Context {
         rp.distance = distance;
         rp.color = cur.color.clamp01().to_array();
         rp.secondary_color = cur.secondary_color.clamp01().to_array();
-        rp.index = cur.index;
         for (t, c) in rp.tex_coords.iter_mut().zip(cur.tex_coords.iter()) {
             *t = c.to_array();
         }
@@ -218,7 +222,9 @@ mod tests {
         c.raster_pos(Vec4::new(0.0, 0.0, 0.0, 1.0)).unwrap();
         let before = c.state.raster_pos;
         c.color(Vec4::new(0.0, 1.0, 0.0, 1.0)).unwrap();
-        for p in [Vec4::new(1.01, 0.0, 0.0, 1.0), Vec4::new(0.0, -1.5, 0.0, 1.0), Vec4::new(0.0, 0.0, 1.2, 1.0), Vec4::new(0.0, 0.0, 0.0, -1.0)] {
+        for p in
+            [Vec4::new(1.01, 0.0, 0.0, 1.0), Vec4::new(0.0, -1.5, 0.0, 1.0), Vec4::new(0.0, 0.0, 1.2, 1.0), Vec4::new(0.0, 0.0, 0.0, -1.0)]
+        {
             c.raster_pos(p).unwrap();
             assert!(!c.state.raster_pos.valid, "{p:?}");
             assert_eq!(c.state.raster_pos.window, before.window);
@@ -255,7 +261,7 @@ mod tests {
         let rp = c.state.raster_pos;
         assert_eq!(rp.color, [1.0, 0.0, 0.5, 0.25]);
         assert_eq!(rp.secondary_color, [0.5, 1.0, 0.0, 1.0]);
-        assert_eq!(rp.index, 7.0);
+        assert_eq!(rp.index, 1.0, "RGBA mode: the raster index stays");
     }
 
     #[test]

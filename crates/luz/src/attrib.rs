@@ -65,6 +65,9 @@ fn enable_caps(units: usize) -> Vec<(Cap, Option<usize>)> {
     .collect::<Vec<_>>();
     caps.extend((0..MAX_LIGHTS).map(|i| (Cap::Light(i), None)));
     caps.extend((0..MAX_CLIP_PLANES).map(|i| (Cap::ClipPlane(i), None)));
+    for k in crate::state::eval::MapKind::ALL {
+        caps.extend([(Cap::Map(k.map1_token()), None), (Cap::Map(k.map2_token()), None)]);
+    }
     for u in 0..units {
         for t in [TextureTarget::Texture1D, TextureTarget::Texture2D, TextureTarget::Texture3D, TextureTarget::CubeMap] {
             caps.push((Cap::Texture(t), Some(u)));
@@ -194,6 +197,8 @@ fn restore(to: &mut State, from: &State, mask: u32) {
     if mask & gl::EVAL_BIT != 0 {
         to.auto_normal = from.auto_normal;
         to.enabled_maps = from.enabled_maps.clone();
+        to.eval.grid1 = from.eval.grid1;
+        to.eval.grid2 = from.eval.grid2;
     }
     if mask & gl::MULTISAMPLE_BIT != 0 {
         to.multisample = from.multisample;

@@ -279,11 +279,6 @@ fn constant(pname: u32) -> Option<GetValue> {
         gl::RED_BIAS | gl::GREEN_BIAS | gl::BLUE_BIAS | gl::ALPHA_BIAS | gl::DEPTH_BIAS => Some(GetValue::float1(0.0)),
         gl::ZOOM_X | gl::ZOOM_Y => Some(GetValue::float1(1.0)),
         gl::PIXEL_MAP_I_TO_I_SIZE..=gl::PIXEL_MAP_A_TO_A_SIZE => int(1),
-        // Evaluator grids (table 6.26) while glMapGrid is absent.
-        gl::MAP1_GRID_DOMAIN => Some(GetValue::Floats(vec![0.0, 1.0])),
-        gl::MAP2_GRID_DOMAIN => Some(GetValue::Floats(vec![0.0, 1.0, 0.0, 1.0])),
-        gl::MAP1_GRID_SEGMENTS => int(1),
-        gl::MAP2_GRID_SEGMENTS => Some(GetValue::Ints(vec![1, 1])),
         // Selection and feedback (table 6.31) while they are absent.
         gl::NAME_STACK_DEPTH | gl::SELECTION_BUFFER_SIZE | gl::FEEDBACK_BUFFER_SIZE => int(0),
         gl::FEEDBACK_BUFFER_TYPE => Some(GetValue::enum1(gl::GL_2D)),
@@ -387,6 +382,9 @@ impl Context {
                 PixelStoreParam::SwapBytes | PixelStoreParam::LsbFirst => GetValue::bool1(v != 0),
                 _ => GetValue::int(v),
             });
+        }
+        if let Some(v) = crate::eval::eval_state_value(s, pname) {
+            return Some(v);
         }
         if let Some(v) = constant(pname) {
             return Some(v);

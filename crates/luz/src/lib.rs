@@ -23,6 +23,7 @@ pub mod commands;
 pub mod context;
 pub mod draw;
 pub mod enable;
+pub mod eval;
 pub mod get;
 pub mod immediate;
 pub mod limits;

@@ -5,13 +5,8 @@
 //!
 //! Each exists with the C signature of gl.h / glext.h so that programs link and
 //! OSMesaGetProcAddress finds it, validates nothing, records GL_INVALID_OPERATION and changes no
-//! state. None is compiled into a display list. The ones that are legal between glBegin and
-//! glEnd (glEvalCoord, glEvalPoint) record GL_INVALID_OPERATION there too: luz says it lacks
-//! them rather than drawing something silently wrong. They arrive with a later issue.
+//! state. None is compiled into a display list. They arrive with a later issue.
 //!
-//! - Evaluators (section 5.1): glMap1f, glMap1d, glMap2f, glMap2d, glMapGrid1f, glMapGrid1d,
-//!   glMapGrid2f, glMapGrid2d, glEvalCoord{1,2}{f,d}[v], glEvalPoint1, glEvalPoint2,
-//!   glEvalMesh1, glEvalMesh2, glGetMapiv, glGetMapfv, glGetMapdv.
 //! - Selection and feedback (sections 5.2, 5.3): glSelectBuffer, glFeedbackBuffer,
 //!   glPassThrough, glInitNames, glLoadName, glPushName, glPopName (glRenderMode exists and
 //!   refuses SELECT and FEEDBACK the same way).
@@ -52,32 +47,6 @@ macro_rules! absent {
         }
     };
 }
-
-// ---- evaluators (section 5.1) ----
-
-absent!(glMap1f(target: u32, u1: f32, u2: f32, stride: i32, order: i32, points: *const f32));
-absent!(glMap1d(target: u32, u1: f64, u2: f64, stride: i32, order: i32, points: *const f64));
-absent!(glMap2f(target: u32, u1: f32, u2: f32, ustride: i32, uorder: i32, v1: f32, v2: f32, vstride: i32, vorder: i32, points: *const f32));
-absent!(glMap2d(target: u32, u1: f64, u2: f64, ustride: i32, uorder: i32, v1: f64, v2: f64, vstride: i32, vorder: i32, points: *const f64));
-absent!(glMapGrid1f(un: i32, u1: f32, u2: f32));
-absent!(glMapGrid1d(un: i32, u1: f64, u2: f64));
-absent!(glMapGrid2f(un: i32, u1: f32, u2: f32, vn: i32, v1: f32, v2: f32));
-absent!(glMapGrid2d(un: i32, u1: f64, u2: f64, vn: i32, v1: f64, v2: f64));
-absent!(glEvalCoord1f(u: f32));
-absent!(glEvalCoord1d(u: f64));
-absent!(glEvalCoord2f(u: f32, v: f32));
-absent!(glEvalCoord2d(u: f64, v: f64));
-absent!(glEvalCoord1fv(u: *const f32));
-absent!(glEvalCoord1dv(u: *const f64));
-absent!(glEvalCoord2fv(u: *const f32));
-absent!(glEvalCoord2dv(u: *const f64));
-absent!(glEvalPoint1(i: i32));
-absent!(glEvalPoint2(i: i32, j: i32));
-absent!(glEvalMesh1(mode: u32, i1: i32, i2: i32));
-absent!(glEvalMesh2(mode: u32, i1: i32, i2: i32, j1: i32, j2: i32));
-absent!(glGetMapiv(target: u32, query: u32, v: *mut i32));
-absent!(glGetMapfv(target: u32, query: u32, v: *mut f32));
-absent!(glGetMapdv(target: u32, query: u32, v: *mut f64));
 
 // ---- selection and feedback (sections 5.2, 5.3) ----
 

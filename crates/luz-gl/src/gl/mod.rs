@@ -2,6 +2,7 @@
 
 pub mod absent;
 pub mod arrays;
+pub mod eval;
 pub mod get;
 pub mod immediate;
 pub mod misc;

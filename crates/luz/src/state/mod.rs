@@ -6,6 +6,7 @@
 
 pub mod arrays;
 pub mod current;
+pub mod eval;
 pub mod pixel_ops;
 pub mod raster;
 pub mod raster_pos;
@@ -97,10 +98,11 @@ pub struct State {
     pub arrays: arrays::ArrayState,
     /// glListBase.
     pub list_base: u32,
-    /// GL_AUTO_NORMAL and the evaluator maps' enables are stored for glIsEnabled; evaluators
-    /// themselves arrive with the later issue that brings them.
+    /// GL_AUTO_NORMAL and the evaluator maps' enables (their GL_MAP1_* / GL_MAP2_* tokens).
     pub auto_normal: bool,
     pub enabled_maps: std::collections::BTreeSet<u32>,
+    /// The evaluator maps and grids (section 5.1).
+    pub eval: eval::EvalState,
     /// GL_MULTISAMPLE and friends (state only; luz renders single-sampled).
     pub multisample: bool,
     pub sample_alpha_to_coverage: bool,
@@ -136,6 +138,7 @@ impl State {
             list_base: 0,
             auto_normal: false,
             enabled_maps: Default::default(),
+            eval: Default::default(),
             multisample: true,
             sample_alpha_to_coverage: false,
             sample_alpha_to_one: false,

@@ -22,7 +22,8 @@
 //!   uses the eye-space point, as the spec and the draw path do (they agree when the modelview
 //!   is the identity);
 //! - the texture coordinates of every unit, enabled or not, are the current ones through that
-//!   unit's texgen and texture matrix (section 2.11.4), as Mesa computes them;
+//!   unit's texgen and texture matrix (section 2.11.4), as Mesa computes them; texgen uses the
+//!   eye-space normal (Mesa uses the object-space one on units that do not texture);
 //! - the distance is the current fog coordinate when GL_FOG_COORDINATE_SOURCE is
 //!   GL_FOG_COORDINATE, else the eye-space distance sqrt(x² + y² + z²) (Mesa's choice: the
 //!   spec allows an approximation).

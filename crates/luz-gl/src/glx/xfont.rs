@@ -335,7 +335,11 @@ pub fn use_x_font(font: Xid, first: c_int, count: c_int, list_base: c_int) {
                 0.0,
                 b.as_ptr(),
             ),
-            None => crate::gl::pixels::glBitmap(0, 0, 0.0, 0.0, args.xmove, 0.0, std::ptr::null()),
+            // Mesa passes NULL here; Mesa 22 then fails to compile the list (GL_OUT_OF_MEMORY,
+            // an empty list: spaces do not advance). A 0 × 0 bitmap reads no data (section
+            // 3.7), so any pointer is the same call by the spec, and a real one keeps it clear
+            // of that quirk.
+            None => crate::gl::pixels::glBitmap(0, 0, 0.0, 0.0, args.xmove, 0.0, [0u8].as_ptr()),
         }
         crate::gl::misc::glEndList();
     }

@@ -409,6 +409,37 @@ mod tests {
     }
 
     #[test]
+    fn metrics_copy_rows_times_columns_of_per_char() {
+        let mut per: Vec<XCharStruct> = (0..6).map(|i| cs(0, i, 0, 0, 0)).collect();
+        let fs = XFontStruct {
+            ext_data: std::ptr::null_mut(),
+            fid: 9,
+            direction: 0,
+            min_char_or_byte2: 0x40,
+            max_char_or_byte2: 0x42,
+            min_byte1: 1,
+            max_byte1: 2,
+            all_chars_exist: 0,
+            default_char: 0,
+            n_properties: 0,
+            properties: std::ptr::null_mut(),
+            min_bounds: cs(0, 0, 0, 0, 0),
+            max_bounds: cs(0, 5, 0, 0, 0),
+            per_char: per.as_mut_ptr(),
+            ascent: 0,
+            descent: 0,
+        };
+        // SAFETY: per_char holds the 2 x 3 entries of the ranges.
+        let m = unsafe { FontMetrics::from_x(&fs) };
+        assert_eq!(m.per_char.as_ref().map(Vec::len), Some(6));
+        assert_eq!(m.glyph(0x0242).map(|c| c.rbearing), Some(5));
+        assert_eq!(m.glyph(0x0141).map(|c| c.rbearing), Some(1));
+        let none = XFontStruct { per_char: std::ptr::null_mut(), ..fs };
+        // SAFETY: no per_char to read.
+        assert!(unsafe { FontMetrics::from_x(&none) }.per_char.is_none());
+    }
+
+    #[test]
     fn bitmap_args_follow_the_manual_page() {
         // 6x13's 'g': lbearing 1, rbearing 5, width 6, ascent 7, descent 3
         let a = BitmapArgs::of(&cs(1, 5, 6, 7, 3));

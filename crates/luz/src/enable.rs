@@ -43,7 +43,7 @@ pub enum Cap {
     Texture(TextureTarget),
     TexGen(TexCoordName),
     AutoNormal,
-    /// An evaluator map (GL_MAP1_* / GL_MAP2_*): stored only.
+    /// An evaluator map (GL_MAP1_* / GL_MAP2_*), by its token (crate::eval reads it).
     Map(u32),
     Multisample,
     SampleAlphaToCoverage,

@@ -23,7 +23,7 @@
 //! glEnd; a name luz has no state for is GL_INVALID_ENUM, so luz never answers with a value it
 //! does not hold. The imaging subset (the colour matrix) is not exposed (no GL_ARB_imaging), so
 //! its names are GL_INVALID_ENUM, as on Mesa. Pixel transfer, pixel maps,
-//! evaluator grids, selection and feedback have no commands in luz yet (absent.rs): their
+//! selection and feedback have no commands in luz yet (absent.rs): their
 //! queries report the state tables' initial values, which is the state those commands would
 //! leave untouched.
 

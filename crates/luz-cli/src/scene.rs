@@ -129,7 +129,7 @@ fn panel_context(size: u32) -> GlResult<Context> {
 /// The framebuffer's colours as an image.
 fn read_back(ctx: &Context, size: u32) -> GlResult<Image> {
     let fb = ctx.framebuffer().ok_or(GlError::InvalidOperation)?;
-    let rgba = luz_fragment::read_rgba(fb, 0, 0, size as i32, size as i32)?;
+    let rgba = luz_fragment::read_rgba(&fb, 0, 0, size as i32, size as i32)?;
     Ok(Image::from_rgba_bottom_up(size, size, &rgba))
 }
 

@@ -7,6 +7,13 @@
 //! (section 2.11.1: window z in [0, 1] maps to round(z (2^n - 1))) with n = 16, 24 or 32; stencil
 //! is 8 bits; the accumulation buffer is 16-bit signed per channel, value v meaning v / 32767,
 //! as Mesa keeps it (MESA_FORMAT_RGBA_SNORM16).
+//!
+//! A double-buffered framebuffer has a front and a back colour buffer of one format (section
+//! 4.2.1). `color` is always the *selected* one and every colour access in this crate goes
+//! through it; [`Framebuffer::select_color`] swaps the two in O(1), so the engine selects the
+//! buffer a command draws into or reads from before it runs, and code that reads or writes
+//! colour needs no buffer argument. Invariant: `other` is `Some` exactly when the framebuffer
+//! is double-buffered, and has the same format and size as `color`.
 
 use crate::format::ColorFormat;
 use luz_core::{GlError, GlResult};
@@ -40,12 +47,24 @@ pub struct AccumBuffer {
     pub data: Vec<[i16; 4]>,
 }
 
+/// One of the colour buffers of a framebuffer (luz has no stereo and no auxiliary buffers).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ColorBufferId {
+    Front,
+    Back,
+}
+
 /// All buffers of one drawable.
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
     pub width: u32,
     pub height: u32,
+    /// The selected colour buffer (see the module header).
     pub color: ColorBuffer,
+    /// The colour buffer not selected, in a double-buffered framebuffer.
+    other: Option<ColorBuffer>,
+    /// Which buffer `color` is.
+    selected: ColorBufferId,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<StencilBuffer>,
     pub accum: Option<AccumBuffer>,
@@ -146,14 +165,76 @@ impl Framebuffer {
         };
         let stencil = if stencil_bits > 0 { Some(StencilBuffer { data: checked_vec(n)? }) } else { None };
         let accum = if accum_bits > 0 { Some(AccumBuffer { data: checked_vec(n)? }) } else { None };
-        Ok(Framebuffer { width, height, color, depth, stencil, accum })
+        Ok(Framebuffer { width, height, color, other: None, selected: ColorBufferId::Front, depth, stencil, accum })
+    }
+
+    /// As [`Framebuffer::new`], with a back colour buffer too when `double_buffered`; the back
+    /// buffer is selected, as drawing starts there (section 4.2.1's default DRAW_BUFFER).
+    pub fn with_buffers(
+        width: u32,
+        height: u32,
+        format: ColorFormat,
+        depth_bits: u32,
+        stencil_bits: u32,
+        accum_bits: u32,
+        double_buffered: bool,
+    ) -> GlResult<Framebuffer> {
+        let mut fb = Framebuffer::new(width, height, format, depth_bits, stencil_bits, accum_bits)?;
+        if double_buffered {
+            let bytes = fb.color.data.len();
+            fb.other = Some(ColorBuffer { format, data: checked_vec(bytes)? });
+            fb.selected = ColorBufferId::Back;
+        }
+        Ok(fb)
+    }
+
+    pub fn double_buffered(&self) -> bool {
+        self.other.is_some()
+    }
+
+    /// Which colour buffer `color` is.
+    pub fn selected_color(&self) -> ColorBufferId {
+        self.selected
+    }
+
+    /// Makes `color` the buffer `id`. Selecting the back buffer of a single-buffered
+    /// framebuffer changes nothing (the engine never asks: glDrawBuffer refuses BACK there).
+    pub fn select_color(&mut self, id: ColorBufferId) {
+        if id != self.selected {
+            if let Some(other) = self.other.as_mut() {
+                std::mem::swap(&mut self.color, other);
+                self.selected = id;
+            }
+        }
+    }
+
+    /// The colour buffer `id` without selecting it (the selected one on a single-buffered
+    /// framebuffer).
+    pub fn color_buffer(&self, id: ColorBufferId) -> &ColorBuffer {
+        match &self.other {
+            Some(other) if id != self.selected => other,
+            _ => &self.color,
+        }
+    }
+
+    /// Copies the back buffer into the front one (what glXSwapBuffers leaves: the front shows
+    /// the finished image, the back keeps it, as in Mesa's xlib driver). Selection is kept.
+    pub fn copy_back_to_front(&mut self) {
+        if let Some(other) = self.other.as_mut() {
+            match self.selected {
+                ColorBufferId::Back => other.data.copy_from_slice(&self.color.data),
+                ColorBufferId::Front => self.color.data.copy_from_slice(&other.data),
+            }
+        }
     }
 
     /// New zero-filled buffers of the same formats at a new size (OSMesaMakeCurrent with a new
     /// size, a window resize). On error the framebuffer is unchanged.
     pub fn resize(&mut self, width: u32, height: u32) -> GlResult {
         let b = self.bits();
-        let fresh = Framebuffer::new(width, height, self.color.format, b.depth, b.stencil, b.accum_red)?;
+        let mut fresh =
+            Framebuffer::with_buffers(width, height, self.color.format, b.depth, b.stencil, b.accum_red, self.double_buffered())?;
+        fresh.select_color(self.selected);
         *self = fresh;
         Ok(())
     }
@@ -214,6 +295,36 @@ impl Framebuffer {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn front_and_back_are_separate_and_selection_swaps() {
+        let mut fb = Framebuffer::with_buffers(2, 1, ColorFormat::Rgba8, 0, 0, 0, true).unwrap();
+        assert!(fb.double_buffered());
+        assert_eq!(fb.selected_color(), ColorBufferId::Back);
+        fb.color.data[0] = 7; // back
+        fb.select_color(ColorBufferId::Front);
+        assert_eq!(fb.color.data[0], 0);
+        fb.color.data[0] = 9; // front
+        assert_eq!(fb.color_buffer(ColorBufferId::Back).data[0], 7);
+        assert_eq!(fb.color_buffer(ColorBufferId::Front).data[0], 9);
+        // The swap copies back into front whichever is selected.
+        fb.copy_back_to_front();
+        assert_eq!(fb.color_buffer(ColorBufferId::Front).data[0], 7);
+        fb.select_color(ColorBufferId::Back);
+        fb.color.data[0] = 3;
+        fb.copy_back_to_front();
+        assert_eq!(fb.color_buffer(ColorBufferId::Front).data[0], 3);
+        // A resize keeps both buffers and the selection.
+        fb.resize(3, 3).unwrap();
+        assert!(fb.double_buffered());
+        assert_eq!(fb.selected_color(), ColorBufferId::Back);
+        assert_eq!(fb.color_buffer(ColorBufferId::Front).data.len(), 36);
+        // Single-buffered: one buffer, selecting Back changes nothing.
+        let mut single = Framebuffer::new(1, 1, ColorFormat::Rgba8, 0, 0, 0).unwrap();
+        single.color.data[0] = 5;
+        single.select_color(ColorBufferId::Back);
+        assert_eq!((single.selected_color(), single.color.data[0]), (ColorBufferId::Front, 5));
+    }
 
     #[test]
     fn depth_conversion_at_0_half_1() {

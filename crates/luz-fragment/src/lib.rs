@@ -33,7 +33,7 @@ pub use export::{export, UserFormat};
 pub use fog::{apply_fog, fog_factor, FogMode};
 pub use format::ColorFormat;
 pub use framebuffer::{
-    depth_from_fixed, depth_to_fixed, osmesa_depth_stencil_bits, AccumBuffer, Bits, ColorBuffer, DepthBuffer,
+    depth_from_fixed, depth_to_fixed, osmesa_depth_stencil_bits, AccumBuffer, Bits, ColorBuffer, ColorBufferId, DepthBuffer,
     Framebuffer, StencilBuffer,
 };
 pub use pipeline::{process, process_view, FragmentPipeline};

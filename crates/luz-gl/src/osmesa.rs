@@ -113,7 +113,8 @@ impl DepthCopy {
 pub fn present(c: &mut GlContext) {
     let fmt = c.osmesa_format;
     let Surface::OsMesa(buf) = &mut c.surface else { return };
-    let Some(fb) = c.engine.framebuffer() else { return };
+    let Some(guard) = c.engine.framebuffer() else { return };
+    let fb: &luz_fragment::Framebuffer = &guard;
     if let Some(copy) = buf.depth_copy.as_mut() {
         copy.refresh(fb);
     }
@@ -380,7 +381,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(ctx: *mut c_void, width: *mut i32,
         // SAFETY: a non-null handle is live by contract.
         let Some(c) = (unsafe { ctx.cast::<GlContext>().as_mut() }) else { return none() };
         let Surface::OsMesa(buf) = &mut c.surface else { return none() };
-        let Some(fb) = c.engine.framebuffer() else { return none() };
+        let Some(guard) = c.engine.framebuffer() else { return none() };
+        let fb: &luz_fragment::Framebuffer = &guard;
         if fb.depth.is_none() {
             return none();
         }

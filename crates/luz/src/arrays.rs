@@ -1131,7 +1131,7 @@ mod tests {
     }
 
     fn pixel(c: &Context, x: i32, y: i32) -> [f32; 4] {
-        luz_fragment::read_rgba(c.framebuffer().unwrap(), x, y, 1, 1).unwrap()[0]
+        luz_fragment::read_rgba(&c.framebuffer().unwrap(), x, y, 1, 1).unwrap()[0]
     }
 
     #[test]

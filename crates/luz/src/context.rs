@@ -12,6 +12,7 @@ use crate::state::current::VertexInput;
 use crate::state::raster::PrimitiveMode;
 use crate::state::State;
 use luz_core::{GlError, GlResult};
+use crate::framebuffer::{FramebufferGuard, SharedFramebuffer};
 use luz_fragment::{ColorFormat, Framebuffer};
 use std::sync::Arc;
 
@@ -42,7 +43,10 @@ pub struct Context {
     pub state: State,
     pub(crate) shared: Arc<Shared>,
     pub(crate) config: ContextConfig,
-    pub(crate) fb: Option<Framebuffer>,
+    /// The default framebuffer: the context's own (OSMesa) or its drawable's (GLX), shared
+    /// with the other contexts current on that drawable. Commands lock it for their run
+    /// (crate::framebuffer).
+    pub(crate) fb: Option<SharedFramebuffer>,
     error: Option<GlError>,
     pub(crate) immediate: Option<Immediate>,
     pub(crate) list: Option<ListBuilder>,
@@ -92,28 +96,79 @@ impl Context {
 
     /// As [`Context::bind_drawable`], with colour buffer format `color` (OSMesa picks it from the
     /// type of the program's buffer: a GL_FLOAT buffer gets a float colour buffer, as in Mesa).
+    /// The framebuffer bound is resized in place (shared with other contexts, it stays shared);
+    /// a new one is made when there is none or its colour format differs.
     pub fn bind_drawable_as(&mut self, width: u32, height: u32, color: ColorFormat) -> GlResult {
-        let same = self.fb.as_ref().map(|f| f.width == width && f.height == height && f.color.format == color).unwrap_or(false);
-        if !same {
-            let c = self.config;
-            self.fb = Some(Framebuffer::new(width, height, color, c.depth_bits, c.stencil_bits, c.accum_bits)?);
+        let c = self.config;
+        let same_format = self.fb.as_ref().map(|shared| shared.lock().color.format == color);
+        match &self.fb {
+            Some(shared) if same_format == Some(true) => {
+                let mut fb = shared.lock();
+                if fb.width != width || fb.height != height {
+                    fb.resize(width, height)?;
+                }
+            }
+            _ => {
+                let fb = Framebuffer::with_buffers(
+                    width,
+                    height,
+                    color,
+                    c.depth_bits,
+                    c.stencil_bits,
+                    c.accum_bits,
+                    c.double_buffered,
+                )?;
+                self.fb = Some(SharedFramebuffer::new(fb));
+            }
         }
+        self.first_binding(width, height);
+        Ok(())
+    }
+
+    /// Binds `fb`, a drawable's buffers that other contexts may draw into too (GLX). Nothing
+    /// is copied: the context draws into those buffers from now on.
+    pub fn bind_framebuffer(&mut self, fb: SharedFramebuffer) {
+        let (w, h) = {
+            let g = fb.lock();
+            (g.width, g.height)
+        };
+        self.fb = Some(fb);
+        self.first_binding(w, h);
+    }
+
+    /// The first binding sets the viewport and scissor box to the drawable's size (sections
+    /// 2.11.1, 4.1.2).
+    fn first_binding(&mut self, width: u32, height: u32) {
         if !self.bound_once {
             self.bound_once = true;
             self.state.transform.viewport =
                 crate::state::transform::Viewport { x: 0, y: 0, width: width as i32, height: height as i32 };
             self.state.ops.scissor = [0, 0, width as i32, height as i32];
         }
-        Ok(())
     }
 
-    /// The framebuffer, once a drawable is bound.
-    pub fn framebuffer(&self) -> Option<&Framebuffer> {
+    /// The bound framebuffer's handle (a GLX drawable keeps it for the next context).
+    pub fn shared_framebuffer(&self) -> Option<&SharedFramebuffer> {
         self.fb.as_ref()
     }
 
-    pub fn framebuffer_mut(&mut self) -> Option<&mut Framebuffer> {
-        self.fb.as_mut()
+    /// The framebuffer, once a drawable is bound, locked; colour access sees the selected
+    /// colour buffer (select one with `luz_fragment::Framebuffer::select_color`).
+    pub fn framebuffer(&self) -> Option<FramebufferGuard<'_>> {
+        self.fb.as_ref().map(|f| f.lock())
+    }
+
+    /// As [`Context::framebuffer`], for writing (the lock gives mutable access either way).
+    pub fn framebuffer_mut(&mut self) -> Option<FramebufferGuard<'_>> {
+        self.framebuffer()
+    }
+
+    /// The framebuffer with the buffer READ_BUFFER names selected (what glReadPixels reads:
+    /// OSMesa and GLX copy out the image through it).
+    pub fn framebuffer_for_read(&self) -> Option<FramebufferGuard<'_>> {
+        let mut g = self.framebuffer()?;
+        crate::framebuffer::select_read(&mut g, self.state.read_buffer);
+        Some(g)
     }
 
     /// Records `e` unless an earlier error is still unread.

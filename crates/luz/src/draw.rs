@@ -20,7 +20,11 @@ impl Context {
     /// The rectangle fragments may land in: the framebuffer, cut by the scissor box if enabled.
     pub(crate) fn draw_rect(&self) -> Rect {
         let Some(fb) = self.fb.as_ref() else { return Rect::EMPTY };
-        let full = Rect::new(0, 0, fb.width as i32, fb.height as i32);
+        let (width, height) = {
+            let fb = fb.lock();
+            (fb.width, fb.height)
+        };
+        let full = Rect::new(0, 0, width as i32, height as i32);
         if self.state.ops.scissor_enabled {
             let [x, y, w, h] = self.state.ops.scissor;
             full.intersect(&Rect::new(x, y, x.saturating_add(w), y.saturating_add(h)))
@@ -84,7 +88,9 @@ impl Context {
             }),
         };
         let clip_rect = self.draw_rect();
-        let Some(fb) = self.fb.as_mut() else { return };
+        let Some(shared) = self.fb.clone() else { return };
+        let mut guard = shared.lock();
+        let fb: &mut luz_fragment::Framebuffer = &mut guard;
         let has_depth = fb.depth.is_some();
         let has_stencil = fb.stencil.is_some();
         let depth_bits = fb.depth.as_ref().map(|d| d.bits).unwrap_or(0);
@@ -123,7 +129,7 @@ impl Context {
             offset_line: offset(r.offset_line),
             offset_point: offset(r.offset_point),
         };
-        render(&rs, fb, mode, pv, idx);
+        crate::framebuffer::for_each_draw_buffer(fb, st.draw_buffer, |fb| render(&rs, fb, mode, pv, idx));
     }
 
     /// glClear (section 4.2.3): the buffers in `mask`, inside the scissor box.
@@ -134,8 +140,9 @@ impl Context {
         }
         let rect = self.draw_rect();
         let o = &self.state.ops;
-        let Some(fb) = self.fb.as_mut() else { return Ok(()) };
-        luz_fragment::clear(
+        let Some(shared) = self.fb.clone() else { return Ok(()) };
+        let mut fb = shared.lock();
+        crate::framebuffer::for_each_draw_buffer(&mut fb, self.state.draw_buffer, |fb| luz_fragment::clear(
             fb,
             mask,
             luz_fragment::Rect::new(rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0),
@@ -146,7 +153,7 @@ impl Context {
             o.depth_mask,
             o.stencil.write_mask,
             o.clear_accum,
-        );
+        ));
         Ok(())
     }
 
@@ -155,8 +162,21 @@ impl Context {
         self.outside_begin_end()?;
         let rect = self.draw_rect();
         let mask = crate::pixels::drawn_color_mask(&self.state);
-        let Some(fb) = self.fb.as_mut() else { return Err(GlError::InvalidOperation) };
-        luz_fragment::accum(fb, op, value, luz_fragment::Rect::new(rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0), mask)
+        let Some(shared) = self.fb.clone() else { return Err(GlError::InvalidOperation) };
+        let mut fb = shared.lock();
+        let r = luz_fragment::Rect::new(rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0);
+        if op == luz_fragment::AccumOp::Return {
+            // RETURN writes the colour buffers DRAW_BUFFER names (section 4.2.4).
+            let mut result = Ok(());
+            crate::framebuffer::for_each_draw_buffer(&mut fb, self.state.draw_buffer, |fb| {
+                result = luz_fragment::accum(fb, op, value, r, mask);
+            });
+            result
+        } else {
+            // LOAD and ACCUM read the buffer READ_BUFFER names (section 4.2.4).
+            crate::framebuffer::select_read(&mut fb, self.state.read_buffer);
+            luz_fragment::accum(&mut fb, op, value, r, mask)
+        }
     }
 
     /// glFlush and glFinish: luz renders as commands arrive, so the framebuffer is complete

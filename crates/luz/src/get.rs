@@ -541,7 +541,7 @@ impl Context {
     /// The stencil buffer's bits (0 without one).
     fn stencil_bits(&self) -> u32 {
         match &self.fb {
-            Some(fb) => fb.bits().stencil,
+            Some(fb) => fb.lock().bits().stencil,
             None => self.config.stencil_bits,
         }
     }
@@ -549,7 +549,7 @@ impl Context {
     /// The bit counts of the default framebuffer (table 6.30) and GL_DOUBLEBUFFER.
     fn framebuffer_value(&self, pname: u32) -> Option<GetValue> {
         let bits = match &self.fb {
-            Some(fb) => fb.bits(),
+            Some(fb) => fb.lock().bits(),
             None => {
                 let c = self.config;
                 let [red, green, blue, alpha] = c.color.channel_bits();

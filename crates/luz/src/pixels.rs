@@ -232,7 +232,7 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         check_format_type(format, ty)?;
-        let fb = self.fb.as_ref().ok_or(GlError::InvalidOperation)?;
+        let fb = self.framebuffer().ok_or(GlError::InvalidOperation)?;
         match format {
             PixelFormat::ColorIndex => return Err(GlError::InvalidOperation),
             PixelFormat::DepthComponent if fb.depth.is_none() => {
@@ -266,9 +266,10 @@ impl Context {
         if data.len() < extent {
             return Err(GlError::InvalidOperation);
         }
-        let Some(fb) = self.fb.as_ref() else {
+        let Some(guard) = self.framebuffer_for_read() else {
             return Err(GlError::InvalidOperation);
         };
+        let fb: &Framebuffer = &guard;
         let Some(clip) = clip_rect(fb.width, fb.height, x, y, w, h) else {
             return Ok(());
         };
@@ -734,29 +735,31 @@ mod tests {
     fn ctx(config: ContextConfig) -> Context {
         let mut c = Context::new(config, None);
         c.bind_drawable(3, 2).unwrap();
-        let fb = c.framebuffer_mut().unwrap();
-        if fb.color.format == ColorFormat::Rgba8 {
-            for y in 0..2u8 {
-                for x in 0..3u8 {
-                    let i = (y as usize * 3 + x as usize) * 4;
-                    let base = 10 * x + 100 * y;
-                    fb.color.data[i..i + 4].copy_from_slice(&[
-                        base + 1,
-                        base + 2,
-                        base + 3,
-                        base + 4,
-                    ]);
+        {
+            let mut fb = c.framebuffer_mut().unwrap();
+            if fb.color.format == ColorFormat::Rgba8 {
+                for y in 0..2u8 {
+                    for x in 0..3u8 {
+                        let i = (y as usize * 3 + x as usize) * 4;
+                        let base = 10 * x + 100 * y;
+                        fb.color.data[i..i + 4].copy_from_slice(&[
+                            base + 1,
+                            base + 2,
+                            base + 3,
+                            base + 4,
+                        ]);
+                    }
                 }
             }
-        }
-        if let Some(db) = fb.depth.as_mut() {
-            for (i, d) in db.data.iter_mut().enumerate() {
-                *d = DEPTHS[i];
+            if let Some(db) = fb.depth.as_mut() {
+                for (i, d) in db.data.iter_mut().enumerate() {
+                    *d = DEPTHS[i];
+                }
             }
-        }
-        if let Some(sb) = fb.stencil.as_mut() {
-            for (i, s) in sb.data.iter_mut().enumerate() {
-                *s = (16 * (i / 3) + i % 3) as u8;
+            if let Some(sb) = fb.stencil.as_mut() {
+                for (i, s) in sb.data.iter_mut().enumerate() {
+                    *s = (16 * (i / 3) + i % 3) as u8;
+                }
             }
         }
         c
@@ -1068,13 +1071,17 @@ mod tests {
     #[test]
     fn the_direct_path_agrees_with_the_general_one() {
         let mut c = ctx(full());
-        let fb = c.framebuffer_mut().unwrap();
-        fb.resize(16, 16).unwrap();
-        for (i, b) in fb.color.data.iter_mut().enumerate() {
-            *b = (i % 256) as u8;
+        {
+            let mut fb = c.framebuffer_mut().unwrap();
+            fb.resize(16, 16).unwrap();
+            for (i, b) in fb.color.data.iter_mut().enumerate() {
+                *b = (i % 256) as u8;
+            }
         }
-        let fb = c.framebuffer().unwrap();
-        let colors = luz_fragment::read_rgba(fb, 0, 0, 16, 16).unwrap();
+        let (colors, stored) = {
+            let fb = c.framebuffer().unwrap();
+            (luz_fragment::read_rgba(&fb, 0, 0, 16, 16).unwrap(), fb.color.data.clone())
+        };
         let mut general = vec![0u8; 1024];
         pack_rgba(
             &PixelStore::default(),
@@ -1091,7 +1098,7 @@ mod tests {
             read(&c, 0, 0, 16, 16, F::Rgba, T::UnsignedByte, 1024),
             general
         );
-        assert_eq!(general, fb.color.data);
+        assert_eq!(general, stored);
     }
 
     #[test]
@@ -1194,9 +1201,8 @@ mod tests {
                 None,
             );
             c.bind_drawable(1, 1).unwrap();
-            let fb = c.framebuffer_mut().unwrap();
             let raw = [2.0f32, -0.5, 0.25, 1.0].map(f32::to_bits);
-            fb.set_raw(0, raw);
+            c.framebuffer_mut().unwrap().set_raw(0, raw);
             c
         };
         let d = read(&c, 0, 0, 1, 1, F::Rgba, T::Float, 16);

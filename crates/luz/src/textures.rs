@@ -794,12 +794,12 @@ impl Context {
         w: usize,
         h: usize,
     ) -> GlResult<Pixels> {
-        let fb = self.fb.as_ref().ok_or(GlError::InvalidOperation)?;
+        let fb = self.framebuffer_for_read().ok_or(GlError::InvalidOperation)?;
         let (w, h) = (w as i32, h as i32);
         if base == BaseFormat::DepthComponent {
-            Ok(Pixels::Depth(luz_fragment::read_depth(fb, x, y, w, h)?))
+            Ok(Pixels::Depth(luz_fragment::read_depth(&fb, x, y, w, h)?))
         } else {
-            Ok(Pixels::Rgba(luz_fragment::read_rgba(fb, x, y, w, h)?))
+            Ok(Pixels::Rgba(luz_fragment::read_rgba(&fb, x, y, w, h)?))
         }
     }
 
@@ -838,13 +838,15 @@ impl Context {
         let s = region.ok_or(GlError::InvalidValue)?;
         // Source pixels outside the framebuffer leave their texels as they were (Mesa clips the
         // rectangle; the spec leaves them undefined).
-        let fb = self.fb.as_ref().ok_or(GlError::InvalidOperation)?;
-        let (fb_w, fb_h) = (fb.width as i64, fb.height as i64);
+        let (fb_w, fb_h, has_depth) = {
+            let fb = self.framebuffer().ok_or(GlError::InvalidOperation)?;
+            (fb.width as i64, fb.height as i64, fb.depth.is_some())
+        };
         let (x0, y0) = (rect[0] as i64, rect[1] as i64);
         let (cx0, cy0) = (x0.max(0), y0.max(0));
         let cx1 = (x0 + s[0] as i64).min(fb_w);
         let cy1 = (y0 + s[1] as i64).min(fb_h);
-        if base == BaseFormat::DepthComponent && fb.depth.is_none() {
+        if base == BaseFormat::DepthComponent && !has_depth {
             return Err(GlError::InvalidOperation);
         }
         if cx1 <= cx0 || cy1 <= cy0 {

@@ -17,7 +17,7 @@ fn context(w: u32, h: u32) -> Context {
 
 fn pixels(c: &Context) -> Vec<[f32; 4]> {
     let fb = c.framebuffer().unwrap();
-    luz_fragment::read_rgba(fb, 0, 0, fb.width as i32, fb.height as i32).unwrap()
+    luz_fragment::read_rgba(&fb, 0, 0, fb.width as i32, fb.height as i32).unwrap()
 }
 
 fn clear_color(c: &mut Context) {
@@ -208,7 +208,8 @@ fn the_image_is_the_same_on_one_thread_and_on_several() {
         pool.install(|| {
             let mut c = context(300, 220);
             busy_scene(&mut c);
-            c.framebuffer().unwrap().color.data.clone()
+            let data = c.framebuffer().unwrap().color.data.clone();
+            data
         })
     };
     let one = render(1);

@@ -10,9 +10,15 @@
 //! - Xlib is opened with dlopen on first use ([`xlib::x`]); without it every call fails cleanly.
 //! - A context is current in one thread at most (the same rule and thread-local pointer as
 //!   OSMesa). A destroyed context that is still current is freed when it is released.
-//! - The default framebuffer belongs to the context and follows the drawable's size: it is
-//!   checked at make-current, after each glXSwapBuffers, and after glFlush/glFinish when the
-//!   front buffer is drawn (the new size takes effect for the next frame).
+//! - The buffers belong to the drawable (GLX 1.4 section 2.2): every context made current on
+//!   a drawable draws into the same `luz::SharedFramebuffer`, kept in the registry, so two
+//!   contexts in two threads on one window see each other's pixels. A double-buffered
+//!   drawable has a front and a back colour buffer: glXSwapBuffers shows the back one and
+//!   copies it to the front (the front is what the window shows, as with Mesa's xlib driver,
+//!   where the window is the front buffer); glFlush/glFinish show the front one when it is
+//!   drawn into. The buffers follow the drawable's size: checked at make-current, after each
+//!   glXSwapBuffers, at glViewport, and after glFlush/glFinish when the front buffer is drawn
+//!   (the new size takes effect for the next frame).
 //! - Errors go to the program's X error handler with GLX's error codes (error base from the
 //!   server's GLX extension when it has one), never a crash; no GLX call changes state when it
 //!   raises an error.
@@ -25,6 +31,7 @@ use crate::{current_ptr, guard, set_current_ptr, thread_tag, GlContext, Surface}
 use config::{Config, Request, VisualDesc};
 use luz::{ColorFormat, Context, ContextConfig};
 use luz_core::gl;
+use luz_fragment::ColorBufferId;
 use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void, CStr};
 use std::sync::atomic::Ordering;
 use std::sync::Mutex;
@@ -107,16 +114,16 @@ struct Registry {
     contexts: Vec<usize>,
     /// XVisualInfo pointers luz returned, and the config each stands for.
     visuals: Vec<(usize, u64, &'static Config)>,
-    /// The buffers a context left on a drawable when it was released, for the next context
-    /// made current on it (GLX's buffers belong to the drawable, luz's to the context).
-    parked: Vec<Parked>,
+    /// The buffers of each drawable a context was made current on.
+    buffers: Vec<DrawableBuffers>,
 }
 
-struct Parked {
+struct DrawableBuffers {
     dpy: usize,
     drawable: Xid,
+    /// The buffers they were made with (a context of other buffers gets buffers of its own).
     config: ContextConfig,
-    fb: luz_fragment::Framebuffer,
+    fb: luz::SharedFramebuffer,
 }
 
 static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
@@ -124,7 +131,7 @@ static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
     drawables: Vec::new(),
     contexts: Vec::new(),
     visuals: Vec::new(),
-    parked: Vec::new(),
+    buffers: Vec::new(),
 });
 
 fn registry() -> std::sync::MutexGuard<'static, Registry> {
@@ -324,7 +331,7 @@ pub fn present(c: &mut GlContext) {
     let Surface::Glx(s) = &c.surface else { return };
     let front = matches!(c.engine.state.draw_buffer, gl::FRONT | gl::FRONT_LEFT | gl::FRONT_AND_BACK | gl::LEFT);
     if !s.config.double_buffered || front {
-        show(c);
+        show(c, ColorBufferId::Front);
         if !s_double(c) {
             follow_size(c);
         }
@@ -354,14 +361,20 @@ fn follow_size(c: &mut GlContext) {
     let _ = c.engine.bind_drawable(w.max(1), h.max(1));
 }
 
-/// Puts the colour buffer on the bound X drawable (GL row 0 is the bottom row of the image).
-fn show(c: &mut GlContext) {
+/// Puts colour buffer `which` on the bound X drawable (GL row 0 is the bottom row of the
+/// image); for the back buffer (glXSwapBuffers) the front buffer then takes its contents.
+fn show(c: &mut GlContext, which: ColorBufferId) {
     let Some(x) = xlib::x() else { return };
     let Surface::Glx(s) = &mut c.surface else { return };
     if s.target == 0 {
         return;
     }
-    let Some(fb) = c.engine.framebuffer() else { return };
+    let Some(mut guard) = c.engine.framebuffer() else { return };
+    guard.select_color(which);
+    if which == ColorBufferId::Back {
+        guard.copy_back_to_front();
+    }
+    let fb: &luz_fragment::Framebuffer = &guard;
     let (w, h) = (fb.width, fb.height);
     if w == 0 || h == 0 {
         return;
@@ -523,37 +536,55 @@ fn drop_shm(x: &Xlib, dpy: *mut Display, m: &mut Option<ShmImage>) {
     }
 }
 
-/// Leaves a copy of the context's buffers with the drawable it is bound to.
-fn park(c: &GlContext) {
-    let Surface::Glx(s) = &c.surface else { return };
-    let Some(fb) = c.engine.framebuffer() else { return };
-    if s.draw == 0 {
-        return;
-    }
-    let (dpy, drawable) = (s.dpy as usize, s.draw);
+/// The buffers of `drawable` for a context of `config`, `width` x `height`: the drawable's
+/// own, resized if its size changed, or new ones (kept for the next context when none were
+/// there or they were made for other buffers than the context's is then given its own).
+fn drawable_buffers(
+    dpy: *mut Display,
+    drawable: Xid,
+    config: ContextConfig,
+    width: u32,
+    height: u32,
+) -> luz::GlResult<luz::SharedFramebuffer> {
     let mut r = registry();
-    r.parked.retain(|p| !(p.dpy == dpy && p.drawable == drawable));
-    r.parked.push(Parked { dpy, drawable, config: c.engine.config(), fb: fb.clone() });
+    let existing = r.buffers.iter().find(|b| b.dpy == dpy as usize && b.drawable == drawable);
+    if let Some(b) = existing {
+        if same_buffers(b.config, config) {
+            let fb = b.fb.clone();
+            drop(r);
+            {
+                let mut g = fb.lock();
+                if g.width != width || g.height != height {
+                    g.resize(width, height)?;
+                }
+            }
+            return Ok(fb);
+        }
+    }
+    let fresh = luz::SharedFramebuffer::new(luz_fragment::Framebuffer::with_buffers(
+        width,
+        height,
+        config.color,
+        config.depth_bits,
+        config.stencil_bits,
+        config.accum_bits,
+        config.double_buffered,
+    )?);
+    if existing.is_none() {
+        r.buffers.push(DrawableBuffers { dpy: dpy as usize, drawable, config, fb: fresh.clone() });
+    }
+    Ok(fresh)
 }
 
-/// Takes back the buffers parked on `drawable`, if they fit the context (same buffers, size).
-fn unpark(c: &mut GlContext, dpy: *mut Display, drawable: Xid) {
-    let config = c.engine.config();
-    let Some(fb) = c.engine.framebuffer_mut() else { return };
-    let mut r = registry();
-    let Some(i) = r.parked.iter().position(|p| p.dpy == dpy as usize && p.drawable == drawable) else { return };
-    let p = &r.parked[i];
-    let same = |a: ContextConfig, b: ContextConfig| {
-        (a.color, a.depth_bits, a.stencil_bits, a.accum_bits) == (b.color, b.depth_bits, b.stencil_bits, b.accum_bits)
-    };
-    if same(p.config, config) && p.fb.width == fb.width && p.fb.height == fb.height {
-        *fb = r.parked.remove(i).fb;
-    }
+fn same_buffers(a: ContextConfig, b: ContextConfig) -> bool {
+    (a.color, a.depth_bits, a.stencil_bits, a.accum_bits, a.double_buffered)
+        == (b.color, b.depth_bits, b.stencil_bits, b.accum_bits, b.double_buffered)
 }
 
-/// Forgets the buffers parked on a destroyed drawable.
-fn unpark_all(dpy: *mut Display, drawable: Xid) {
-    registry().parked.retain(|p| !(p.dpy == dpy as usize && p.drawable == drawable));
+/// Forgets the buffers of a destroyed drawable (contexts still bound to them keep them alive
+/// until they are bound elsewhere).
+fn forget_buffers(dpy: *mut Display, drawable: Xid) {
+    registry().buffers.retain(|b| !(b.dpy == dpy as usize && b.drawable == drawable));
 }
 
 /// Releases this thread's current context: an implicit glFlush (GLX 1.4 section 3.3.7), then
@@ -569,7 +600,6 @@ fn release_current() {
         let r = o.engine.finish();
         o.engine.record(r);
         present(o);
-        park(o);
     }
     o.owner.store(0, Ordering::Release);
     set_current_ptr(std::ptr::null_mut());
@@ -1046,20 +1076,16 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
         }
     }
     let Some(r) = bound else { return 0 };
-    // Unless it is current here on that very drawable, the context takes up the buffers the
-    // drawable has (left by the last context released from it).
-    let moving = current_ptr() != ctx || !matches!(&c.surface, Surface::Glx(s) if s.dpy == dpy && s.draw == draw);
     if current_ptr() != ctx {
         release_current();
-    } else if moving {
-        park(c);
     }
-    if c.engine.bind_drawable(r.width.max(1), r.height.max(1)).is_err() {
-        x_error(x, dpy, info, xlib::BAD_ALLOC, minor, draw);
-        return 0;
-    }
-    if moving {
-        unpark(c, dpy, draw);
+    // The context draws into the drawable's buffers, shared with every context bound to it.
+    match drawable_buffers(dpy, draw, c.engine.config(), r.width.max(1), r.height.max(1)) {
+        Ok(fb) => c.engine.bind_framebuffer(fb),
+        Err(_) => {
+            x_error(x, dpy, info, xlib::BAD_ALLOC, minor, draw);
+            return 0;
+        }
     }
     let Surface::Glx(s) = &mut c.surface else { return 0 };
     s.dpy = dpy;
@@ -1160,7 +1186,7 @@ fn free_xid(x: &Xlib, dpy: *mut Display, xid: Xid) {
 
 /// Unbinds the current context from `xid` if it is bound to it (a destroyed drawable).
 fn forget_current_drawable(dpy: *mut Display, xid: Xid) {
-    unpark_all(dpy, xid);
+    forget_buffers(dpy, xid);
     let p = current_ptr();
     // SAFETY: the current context is live.
     if let Some(c) = unsafe { p.as_mut() } {
@@ -1407,7 +1433,7 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: Xid) {
             if mine {
                 let r = c.engine.finish();
                 c.engine.record(r);
-                show(c);
+                show(c, ColorBufferId::Back);
                 follow_size(c);
                 return;
             }

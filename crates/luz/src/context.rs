@@ -153,7 +153,10 @@ impl Context {
     }
 
     /// The framebuffer, once a drawable is bound, locked; colour access sees the selected
-    /// colour buffer (select one with `luz_fragment::Framebuffer::select_color`).
+    /// colour buffer. Engine code that draws locks it once and runs its work through
+    /// `crate::framebuffer::for_each_draw_buffer(&mut fb, self.state.draw_buffer, |fb| ..)`;
+    /// code that reads colour calls `crate::framebuffer::select_read(&mut fb,
+    /// self.state.read_buffer)` first. Never lock it twice in one thread (it panics).
     pub fn framebuffer(&self) -> Option<FramebufferGuard<'_>> {
         self.fb.as_ref().map(|f| f.lock())
     }

@@ -91,10 +91,11 @@ impl SharedFramebuffer {
 /// double-buffered (glDrawBuffer refuses names the framebuffer lacks; NONE draws into none).
 pub(crate) fn draw_buffers(draw_buffer: u32, double_buffered: bool) -> &'static [ColorBufferId] {
     match draw_buffer {
-        gl::FRONT | gl::FRONT_LEFT | gl::LEFT => &[ColorBufferId::Front],
+        gl::FRONT | gl::FRONT_LEFT => &[ColorBufferId::Front],
         gl::BACK | gl::BACK_LEFT if double_buffered => &[ColorBufferId::Back],
-        gl::FRONT_AND_BACK if double_buffered => &[ColorBufferId::Front, ColorBufferId::Back],
-        gl::FRONT_AND_BACK => &[ColorBufferId::Front],
+        // LEFT names every left buffer (table 4.4): front and back when there are both.
+        gl::FRONT_AND_BACK | gl::LEFT if double_buffered => &[ColorBufferId::Front, ColorBufferId::Back],
+        gl::FRONT_AND_BACK | gl::LEFT => &[ColorBufferId::Front],
         _ => &[],
     }
 }
@@ -161,6 +162,8 @@ mod tests {
         assert_eq!(draw_buffers(gl::FRONT_LEFT, true), &[ColorBufferId::Front]);
         assert_eq!(draw_buffers(gl::FRONT_AND_BACK, true), &[ColorBufferId::Front, ColorBufferId::Back]);
         assert_eq!(draw_buffers(gl::FRONT_AND_BACK, false), &[ColorBufferId::Front]);
+        assert_eq!(draw_buffers(gl::LEFT, true), &[ColorBufferId::Front, ColorBufferId::Back]);
+        assert_eq!(draw_buffers(gl::LEFT, false), &[ColorBufferId::Front]);
         assert!(draw_buffers(gl::NONE, true).is_empty());
         assert_eq!(read_buffer_id(gl::BACK_LEFT), ColorBufferId::Back);
         assert_eq!(read_buffer_id(gl::LEFT), ColorBufferId::Front);

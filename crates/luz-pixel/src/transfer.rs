@@ -358,7 +358,8 @@ impl PixelMaps {
         &self.maps[map.slot()]
     }
 
-    /// glGetPixelMapuiv: colour values by table 4.7 (round(f (2^32 - 1))), indices truncated.
+    /// glGetPixelMapuiv: colour values as trunc(f (2^32 - 1)) (Mesa's FLOAT_TO_UINT, in
+    /// double; table 4.7 leaves the rounding open), indices truncated.
     pub fn get_u32(&self, map: PixelMap) -> Vec<u32> {
         let held = map.holds_indices();
         self.maps[map.slot()]
@@ -367,7 +368,7 @@ impl PixelMaps {
                 if held {
                     v as i64 as u32
                 } else {
-                    crate::convert::float_to_unorm(v, 32)
+                    (v as f64 * u32::MAX as f64) as u32
                 }
             })
             .collect()
@@ -560,6 +561,9 @@ mod tests {
         m.set_u32(PixelMap::AToA, &[u32::MAX, 0]).unwrap();
         assert_eq!(m.get_u32(PixelMap::AToA), [u32::MAX, 0]);
         assert_eq!(m.get_u16(PixelMap::GToG), [0, 32768, 65535, 16384]);
+        // 0.2f is 0.200000003: 858993471.8 truncated, as Mesa.
+        m.set_f32(PixelMap::RToR, &[0.2]).unwrap();
+        assert_eq!(m.get_u32(PixelMap::RToR), [858993471]);
     }
 
     #[test]

@@ -193,6 +193,8 @@ fn restore(to: &mut State, from: &State, mask: u32) {
     }
     if mask & gl::PIXEL_MODE_BIT != 0 {
         to.read_buffer = from.read_buffer;
+        to.pixel_transfer = from.pixel_transfer;
+        to.pixel_zoom = from.pixel_zoom;
     }
     if mask & gl::EVAL_BIT != 0 {
         to.auto_normal = from.auto_normal;

@@ -22,10 +22,9 @@
 //! Invariants: no query changes state; every query is GL_INVALID_OPERATION between glBegin and
 //! glEnd; a name luz has no state for is GL_INVALID_ENUM, so luz never answers with a value it
 //! does not hold. The imaging subset (the colour matrix) is not exposed (no GL_ARB_imaging), so
-//! its names are GL_INVALID_ENUM, as on Mesa. Pixel transfer, pixel maps,
-//! selection and feedback have no commands in luz yet (absent.rs): their
-//! queries report the state tables' initial values, which is the state those commands would
-//! leave untouched.
+//! its names are GL_INVALID_ENUM, as on Mesa. Selection and feedback have no
+//! commands in luz yet (absent.rs): their queries report the state tables' initial values,
+//! which is the state those commands would leave untouched.
 
 use crate::buffer::{Buffer, BufferTarget};
 use crate::context::Context;
@@ -272,13 +271,6 @@ fn constant(pname: u32) -> Option<GetValue> {
         | gl::INDEX_ARRAY_COUNT_EXT
         | gl::TEXTURE_COORD_ARRAY_COUNT_EXT
         | gl::EDGE_FLAG_ARRAY_COUNT_EXT => int(0),
-        // Pixel transfer, zoom and maps (tables 6.23-6.24) while their commands are absent.
-        gl::MAP_COLOR | gl::MAP_STENCIL => Some(GetValue::bool1(false)),
-        gl::INDEX_SHIFT | gl::INDEX_OFFSET => int(0),
-        gl::RED_SCALE | gl::GREEN_SCALE | gl::BLUE_SCALE | gl::ALPHA_SCALE | gl::DEPTH_SCALE => Some(GetValue::float1(1.0)),
-        gl::RED_BIAS | gl::GREEN_BIAS | gl::BLUE_BIAS | gl::ALPHA_BIAS | gl::DEPTH_BIAS => Some(GetValue::float1(0.0)),
-        gl::ZOOM_X | gl::ZOOM_Y => Some(GetValue::float1(1.0)),
-        gl::PIXEL_MAP_I_TO_I_SIZE..=gl::PIXEL_MAP_A_TO_A_SIZE => int(1),
         // Selection and feedback (table 6.31) while they are absent.
         gl::NAME_STACK_DEPTH | gl::SELECTION_BUFFER_SIZE | gl::FEEDBACK_BUFFER_SIZE => int(0),
         gl::FEEDBACK_BUFFER_TYPE => Some(GetValue::enum1(gl::GL_2D)),
@@ -382,6 +374,9 @@ impl Context {
                 PixelStoreParam::SwapBytes | PixelStoreParam::LsbFirst => GetValue::bool1(v != 0),
                 _ => GetValue::int(v),
             });
+        }
+        if let Some(v) = crate::pixel_transfer::pixel_state_value(s, pname) {
+            return Some(v);
         }
         if let Some(v) = crate::eval::eval_state_value(s, pname) {
             return Some(v);

@@ -30,6 +30,8 @@ pub mod immediate;
 pub mod limits;
 pub mod list;
 pub mod pipeline;
+pub mod pixel_rect;
+pub mod pixel_transfer;
 pub mod pixels;
 mod raster_pos;
 pub mod shared;
@@ -37,6 +39,6 @@ pub mod state;
 pub mod textures;
 
 pub use context::{Context, ContextConfig};
+pub use framebuffer::{FramebufferGuard, SharedFramebuffer};
 pub use luz_core::{gl, GlError, GlResult, Mat4, Vec3, Vec4};
 pub use luz_fragment::ColorFormat;
-pub use framebuffer::{FramebufferGuard, SharedFramebuffer};

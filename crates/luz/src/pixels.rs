@@ -22,8 +22,9 @@
 //!   integer, 24-bit depth to UNSIGNED_INT by bit replication (`read_color`, `read_depth`).
 //!   A C program comparing 450 reads (17 format/type pairs, 6 pack states, clipped rectangles)
 //!   against llvmpipe gives identical bytes.
-//! - Pixel transfer (section 3.6.5) is the identity: glPixelTransfer and glPixelMap do not
-//!   exist in luz yet (they record GL_INVALID_OPERATION), so the state cannot change.
+//! - Pixel transfer (section 3.6.5) applies when it changes anything: then values are read as
+//!   floats, transferred, clamped and packed (`read_transferred`); the identity keeps the exact
+//!   paths above.
 //!
 //! luz has one colour buffer per context. glDrawBuffer and glReadBuffer check their argument
 //! against the buffers the context's visual has (front left, and back left when double-buffered;
@@ -275,6 +276,15 @@ impl Context {
         };
         let store = self.state.pixel_store.pack.for_2d();
         let layout = ImageLayout::new(&store, format, ty, w, h, 1)?;
+        let t = &self.state.pixel_transfer;
+        let identity = match format {
+            PixelFormat::DepthComponent => t.is_identity_depth(),
+            PixelFormat::StencilIndex => t.is_identity_stencil(),
+            _ => t.is_identity_rgba(),
+        };
+        if !identity {
+            return read_transferred(fb, &self.state, &layout, &store, &clip, format, ty, data);
+        }
         match format {
             PixelFormat::DepthComponent => read_depth(fb, &layout, &store, &clip, ty, data),
             PixelFormat::StencilIndex => read_stencil(fb, &layout, &store, &clip, ty, data),
@@ -422,6 +432,50 @@ fn read_color(
         let row = &colors[j * clip.w..(j + 1) * clip.w];
         pack_rgba(s, format, ty, clip.w as i32, 1, 1, row, bytes)
     })
+}
+
+/// glReadPixels with a pixel transfer that changes values (section 4.3.2 applies section
+/// 3.6.5's operations): the values as floats (depths as d / (2^n - 1)), the transfer, the clamp
+/// of the final conversion, then luz-pixel's packing. Mesa reads through its general path here
+/// too.
+#[allow(clippy::too_many_arguments)]
+fn read_transferred(
+    fb: &Framebuffer,
+    st: &crate::state::State,
+    layout: &ImageLayout,
+    store: &PixelStore,
+    clip: &Clip,
+    format: PixelFormat,
+    ty: PixelType,
+    data: &mut [u8],
+) -> GlResult {
+    let (t, maps) = (&st.pixel_transfer, &st.pixel_maps);
+    let (x, y, w, h) = (clip.x, clip.y, clip.w as i32, clip.h as i32);
+    match format {
+        PixelFormat::DepthComponent => {
+            let mut v = luz_fragment::read_depth(fb, x, y, w, h)?;
+            luz_pixel::transfer_depth(t, &mut v);
+            v.iter_mut().for_each(|z| *z = if *z > 0.0 { z.min(1.0) } else { 0.0 });
+            for_each_clipped_row(layout, store, clip, data, |s, bytes, j| {
+                luz_pixel::pack_depth(s, format, ty, w, 1, 1, &v[j * clip.w..(j + 1) * clip.w], bytes)
+            })
+        }
+        PixelFormat::StencilIndex => {
+            let mut v = luz_fragment::read_stencil(fb, x, y, w, h)?;
+            luz_pixel::transfer_stencil(t, maps, &mut v);
+            for_each_clipped_row(layout, store, clip, data, |s, bytes, j| {
+                pack_stencil(s, format, ty, w, 1, 1, &v[j * clip.w..(j + 1) * clip.w], bytes)
+            })
+        }
+        _ => {
+            let mut v = read_colors(fb, clip);
+            luz_pixel::transfer_rgba(t, maps, &mut v);
+            v.iter_mut().for_each(|c| *c = c.map(|x| if x > 0.0 { x.min(1.0) } else { 0.0 }));
+            for_each_clipped_row(layout, store, clip, data, |s, bytes, j| {
+                pack_rgba(s, format, ty, w, 1, 1, &v[j * clip.w..(j + 1) * clip.w], bytes)
+            })
+        }
+    }
 }
 
 /// The stored values of the clipped rectangle, bottom row first.

@@ -26,7 +26,7 @@ use crate::limits::MAX_TEXTURE_UNITS;
 use crate::shared::lock;
 use crate::state::textures::target_index;
 use luz_core::{gl, GlError, GlResult};
-use luz_pixel::{PackLuminance, PixelFormat, PixelMaps, PixelStore, PixelType};
+use luz_pixel::{PackLuminance, PixelFormat, PixelMaps, PixelStore, PixelTransfer, PixelType};
 use luz_texture::image::MAX_IMAGE_TEXELS;
 use luz_texture::{
     check_image_size, BaseFormat, CubeFace, InternalFormat, TexEnvParam, TexImage, TexLevelParam,
@@ -230,8 +230,9 @@ fn store_for(store: &PixelStore, dims: u8) -> PixelStore {
     }
 }
 
-/// Unpacks `w` x `h` x `d` client pixels. COLOR_INDEX goes through the index-to-RGBA maps, which
-/// luz keeps at their initial one-entry zero tables (section 3.6.5).
+/// Unpacks `w` x `h` x `d` client pixels, then applies the pixel transfer `xfer` (section 3.6.5:
+/// scale, bias and colour maps; depth scale and bias, then the depth clamp; COLOR_INDEX through
+/// index shift and offset and the index-to-RGBA maps).
 #[allow(clippy::too_many_arguments)]
 fn unpack(
     store: &PixelStore,
@@ -241,6 +242,7 @@ fn unpack(
     h: usize,
     d: usize,
     data: Option<&[u8]>,
+    xfer: (&PixelTransfer, &PixelMaps),
 ) -> GlResult<Pixels> {
     let Some(data) = data else {
         return Ok(Pixels::None);
@@ -249,19 +251,23 @@ fn unpack(
     match format {
         PixelFormat::DepthComponent => {
             let mut out = Vec::new();
-            luz_pixel::unpack_depth(store, format, ty, w, h, d, data, &mut out)?;
+            luz_pixel::unpack_depth_unclamped(store, format, ty, w, h, d, data, &mut out)?;
+            luz_pixel::transfer_depth(xfer.0, &mut out);
+            out.iter_mut().for_each(|z| *z = if *z > 0.0 { z.min(1.0) } else { 0.0 });
             Ok(Pixels::Depth(out))
         }
         PixelFormat::ColorIndex => {
             let mut idx = Vec::new();
             luz_pixel::unpack_index(store, format, ty, w, h, d, data, &mut idx)?;
+            luz_pixel::transfer_index(xfer.0, &mut idx);
             let mut out = Vec::new();
-            luz_pixel::index_to_rgba(&PixelMaps::default(), &idx, &mut out);
+            luz_pixel::index_to_rgba(xfer.1, &idx, &mut out);
             Ok(Pixels::Rgba(out))
         }
         _ => {
             let mut out = Vec::new();
             luz_pixel::unpack_rgba(store, format, ty, w, h, d, data, &mut out)?;
+            luz_pixel::transfer_rgba(xfer.0, xfer.1, &mut out);
             Ok(Pixels::Rgba(out))
         }
     }
@@ -590,11 +596,13 @@ impl Context {
                 &self.state.pixel_store.unpack,
                 a.target.texture_target().dims(),
             );
+            let xfer = (&self.state.pixel_transfer, &self.state.pixel_maps);
             let bytes = data
+                .filter(|_| xfer.0.is_identity_rgba())
                 .and_then(|data| unpack_bytes(&store, format, ty, shape.w, shape.h, shape.d, data));
             let px = match bytes {
                 Some(px) => px?,
-                None => unpack(&store, format, ty, shape.w, shape.h, shape.d, data)?,
+                None => unpack(&store, format, ty, shape.w, shape.h, shape.d, data, xfer)?,
             };
             Ok((shape, ifmt, px))
         });
@@ -681,7 +689,8 @@ impl Context {
                 Err(e) => PreparedSub::Fail(e),
                 Ok((format, ty)) => {
                     let store = store_for(&self.state.pixel_store.unpack, t.dims());
-                    match unpack(&store, format, ty, s[0], s[1], s[2], data) {
+                    let xfer = (&self.state.pixel_transfer, &self.state.pixel_maps);
+                    match unpack(&store, format, ty, s[0], s[1], s[2], data, xfer) {
                         Ok(px) => PreparedSub::Ready(px),
                         Err(e) => PreparedSub::Fail(e),
                     }
@@ -796,10 +805,17 @@ impl Context {
     ) -> GlResult<Pixels> {
         let fb = self.framebuffer_for_read().ok_or(GlError::InvalidOperation)?;
         let (w, h) = (w as i32, h as i32);
+        // Pixel transfer applies to the values read (section 3.8.2, as glCopyPixels).
+        let t = &self.state.pixel_transfer;
         if base == BaseFormat::DepthComponent {
-            Ok(Pixels::Depth(luz_fragment::read_depth(&fb, x, y, w, h)?))
+            let mut v = luz_fragment::read_depth(&fb, x, y, w, h)?;
+            luz_pixel::transfer_depth(t, &mut v);
+            v.iter_mut().for_each(|z| *z = if *z > 0.0 { z.min(1.0) } else { 0.0 });
+            Ok(Pixels::Depth(v))
         } else {
-            Ok(Pixels::Rgba(luz_fragment::read_rgba(&fb, x, y, w, h)?))
+            let mut v = luz_fragment::read_rgba(&fb, x, y, w, h)?;
+            luz_pixel::transfer_rgba(t, &self.state.pixel_maps, &mut v);
+            Ok(Pixels::Rgba(v))
         }
     }
 

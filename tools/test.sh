@@ -120,10 +120,13 @@ elif [ -z "$pmust" ]; then
   failed=$((failed + 1))
 else
   # The runner's list format (TIER<TAB>NAME<TAB>ARGS) for the listed names, in its order.
-  echo "$pmust" | awk -F'\t' 'NR == FNR { want[$1] = 1; next } ($2 in want) { print }' - "$conf/piglit-tests.txt" > "$plist"
+  # Names come from the fixed-function list and the GLX list (glx-tests.txt, tier GLX).
+  glxlist=$conf/glx-tests.txt
+  [ -f "$glxlist" ] || glxlist=/dev/null
+  echo "$pmust" | awk -F'\t' 'NR == FNR { want[$1] = 1; next } ($2 in want) { print }' - "$conf/piglit-tests.txt" "$glxlist" > "$plist"
   listed=$(cut -f2 "$plist")
   for t in $pmust; do
-    grep -qxF -- "$t" <<<"$listed" || { echo "MISSING $t (in tests/piglit-must-pass.txt, not in $conf/piglit-tests.txt)"; failed=$((failed + 1)); }
+    grep -qxF -- "$t" <<<"$listed" || { echo "MISSING $t (in tests/piglit-must-pass.txt, not in $conf/piglit-tests.txt or glx-tests.txt)"; failed=$((failed + 1)); }
   done
   start=$(date +%s)
   "$conf/run-piglit" --gl-dir build/lib --list "$plist" --timeout 120 --verbose 2>&1 | tee "$log"
@@ -135,7 +138,7 @@ else
   grep -E '^(fail|crash|timeout|skip) ' "$log" | sed 's/^/REGRESSION /; s/$/ (listed in tests\/piglit-must-pass.txt)/'
   tiers=$(awk -F'\t' 'NR == FNR { if ($1 == "pass") ok[$2] = 1; next }
     { n[$1]++; if ($2 in ok) p[$1]++ }
-    END { split("T1 T2 T3", ts, " "); for (i = 1; i <= 3; i++) if (ts[i] in n) printf " %s %d/%d", ts[i], p[ts[i]], n[ts[i]] }' \
+    END { split("T1 T2 T3 GLX", ts, " "); for (i = 1; i <= 4; i++) if (ts[i] in n) printf " %s %d/%d", ts[i], p[ts[i]], n[ts[i]] }' \
     FS=' ' "$log" FS='\t' "$plist")
   echo "piglit: $pp passed, $pf failed in $(( $(date +%s) - start )) s; by tier (passed/listed):$tiers"
   passed=$((passed + pp))

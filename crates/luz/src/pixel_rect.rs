@@ -71,12 +71,14 @@ pub struct PixelImage {
     pub data: ImageData,
 }
 
-/// glCopyPixels's `type` (section 4.3.3).
+/// glCopyPixels's `type` (section 4.3.3), and DEPTH_STENCIL (GL_EXT_packed_depth_stencil's,
+/// which Mesa accepts in every context): depth and stencil copied together.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CopyPixelsType {
     Color,
     Depth,
     Stencil,
+    DepthStencil,
 }
 
 impl CopyPixelsType {
@@ -85,6 +87,7 @@ impl CopyPixelsType {
             luz_core::gl::COLOR => CopyPixelsType::Color,
             luz_core::gl::DEPTH => CopyPixelsType::Depth,
             luz_core::gl::STENCIL => CopyPixelsType::Stencil,
+            luz_core::gl::DEPTH_STENCIL => CopyPixelsType::DepthStencil,
             _ => return None,
         })
     }
@@ -374,27 +377,54 @@ impl Context {
     }
 
     /// glCopyPixels (section 4.3.3): the `w` x `h` rectangle at (x, y) of the read buffer (colour)
-    /// or of the depth or stencil buffer, drawn as glDrawPixels would draw it.
+    /// or of the depth or stencil buffer (or both), drawn as glDrawPixels would draw it.
     pub fn copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, ty: CopyPixelsType) -> GlResult {
         self.outside_begin_end()?;
         let (width, height) = checked_size(w, h)?;
-        let Some((fb_w, fb_h)) = self.framebuffer().map(|fb| (fb.width, fb.height)) else {
+        if self.fb.is_none() {
             return Err(GlError::InvalidOperation);
-        };
+        }
         let (has_depth, has_stencil) = self.has_depth_stencil();
         match ty {
             CopyPixelsType::Depth if !has_depth => return Err(GlError::InvalidOperation),
             CopyPixelsType::Stencil if !has_stencil => return Err(GlError::InvalidOperation),
+            CopyPixelsType::DepthStencil if !(has_depth && has_stencil) => {
+                return Err(GlError::InvalidOperation)
+            }
             _ => {}
         }
         if !self.state.raster_pos.valid || width == 0 || height == 0 {
             return Ok(());
         }
-        // The source clipped to the framebuffer; the destination moves with it.
+        if ty == CopyPixelsType::DepthStencil {
+            // Both sources are read before either is written.
+            let depth = self.copy_source(x, y, w, h, CopyPixelsType::Depth);
+            let stencil = self.copy_source(x, y, w, h, CopyPixelsType::Stencil);
+            for (ox, oy, cw, ch, values) in depth.into_iter().chain(stencil) {
+                self.draw_transferred(ox, oy, cw, ch, values);
+            }
+        } else if let Some((ox, oy, cw, ch, values)) = self.copy_source(x, y, w, h, ty) {
+            self.draw_transferred(ox, oy, cw, ch, values);
+        }
+        Ok(())
+    }
+
+    /// The source of a glCopyPixels of `ty` (colour, depth or stencil) clipped to the
+    /// framebuffer, after pixel transfer, with the destination origin moved as the clipping moved
+    /// the source: (origin x, origin y, width, height, values); `None` when nothing is left.
+    fn copy_source(
+        &self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        ty: CopyPixelsType,
+    ) -> Option<(f64, f64, usize, usize, Transferred)> {
+        let (fb_w, fb_h) = self.framebuffer().map(|fb| (fb.width, fb.height))?;
         let (x0, x1) = ((x as i64).max(0), (x as i64 + w as i64).min(fb_w as i64));
         let (y0, y1) = ((y as i64).max(0), (y as i64 + h as i64).min(fb_h as i64));
         if x1 <= x0 || y1 <= y0 {
-            return Ok(());
+            return None;
         }
         let (cw, ch) = ((x1 - x0) as usize, (y1 - y0) as usize);
         let src = Rect::new(x0 as i32, y0 as i32, x1 as i32, y1 as i32);
@@ -410,8 +440,7 @@ impl Context {
         let z = self.state.pixel_zoom;
         let ox = round_away(rp[0]) + (x0 - x as i64) as f64 * z.x as f64;
         let oy = round_away(rp[1]) + (y0 - y as i64) as f64 * z.y as f64;
-        self.draw_transferred(ox, oy, cw, ch, values);
-        Ok(())
+        Some((ox, oy, cw, ch, values))
     }
 
     /// glBitmap (section 3.7) of an unpacked bitmap (`None`: a NULL bitmap, which draws
@@ -611,7 +640,7 @@ impl Context {
                         .collect(),
                 )
             }
-            CopyPixelsType::Stencil => {
+            CopyPixelsType::Stencil | CopyPixelsType::DepthStencil => {
                 let Some(sb) = fb.stencil.as_ref() else {
                     return Transferred::Stencil(Vec::new());
                 };

@@ -190,7 +190,7 @@ fn size(v: i32) -> GlResult<usize> {
 }
 
 /// The format and type of an image command: undecodable is InvalidEnum, an illegal pair the pixel
-/// crate's error. STENCIL_INDEX is a legal pair that no texture accepts (InvalidOperation later).
+/// crate's error, BITMAP only with COLOR_INDEX. STENCIL_INDEX is a legal pair that no texture accepts (InvalidOperation later).
 fn check_pixel_format(
     format: Option<PixelFormat>,
     ty: Option<PixelType>,
@@ -199,7 +199,9 @@ fn check_pixel_format(
         return Err(GlError::InvalidEnum);
     };
     luz_pixel::check_format_type(format, ty)?;
-    if ty == PixelType::Bitmap {
+    // COLOR_INDEX bitmaps are images of indices 0 and 1 (section 3.8.1 processes them as
+    // glDrawPixels does, through the index maps), as in Mesa.
+    if ty == PixelType::Bitmap && format != PixelFormat::ColorIndex {
         return Err(GlError::InvalidEnum);
     }
     Ok((format, ty))

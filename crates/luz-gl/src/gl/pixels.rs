@@ -255,16 +255,22 @@ pub extern "C" fn glGetPixelMapusv(map: u32, values: *mut u16) {
 
 // ---- glDrawPixels, glCopyPixels, glBitmap (sections 3.6.4, 4.3.3, 3.7) ----
 
+/// A compiled command between glBegin and glEnd: GL_INVALID_OPERATION now, and, in a list being
+/// compiled, a command that records it when the list runs (Mesa compiles such an error too).
+fn refuse_in_begin_end(c: &mut crate::GlContext) {
+    c.engine.submit(|c| c.outside_begin_end());
+}
+
 /// glDrawPixels: the image is unpacked now, with the unpack state now in force, and the
 /// unpacked image is what a display list keeps (section 5.4). Errors before the engine sees the
-/// image: between glBegin/glEnd GL_INVALID_OPERATION; a negative size GL_INVALID_VALUE; bad
+/// image: between glBegin/glEnd GL_INVALID_OPERATION (compiled as such); a negative size GL_INVALID_VALUE; bad
 /// enums GL_INVALID_ENUM; the pair's error; a NULL pointer for a non-empty image
 /// GL_INVALID_VALUE. The buffer checks (no depth or stencil buffer) come at execution.
 #[no_mangle]
 pub extern "C" fn glDrawPixels(width: i32, height: i32, format: u32, ty: u32, pixels: *const c_void) {
     crate::with_ctx(|c| {
-        if !outside_begin_end(c) {
-            return;
+        if c.engine.in_begin_end() {
+            return refuse_in_begin_end(c);
         }
         if width < 0 || height < 0 {
             return c.engine.record_error(GlError::InvalidValue);
@@ -319,8 +325,8 @@ pub extern "C" fn glBitmap(
     bitmap: *const u8,
 ) {
     crate::with_ctx(|c| {
-        if !outside_begin_end(c) {
-            return;
+        if c.engine.in_begin_end() {
+            return refuse_in_begin_end(c);
         }
         if width < 0 || height < 0 {
             return c.engine.record_error(GlError::InvalidValue);

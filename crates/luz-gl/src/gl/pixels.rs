@@ -276,7 +276,11 @@ pub extern "C" fn glDrawPixels(width: i32, height: i32, format: u32, ty: u32, pi
             return c.engine.record_error(GlError::InvalidValue);
         }
         let (Some(f), Some(t)) = (PixelFormat::from_gl(format), PixelType::from_gl(ty)) else {
-            return c.engine.record_error(GlError::InvalidEnum);
+            // Mesa checks a packed type's format before the format itself: an unknown format
+            // (GL_RG, say) with a packed type is GL_INVALID_OPERATION (piglit draw-pixels).
+            let packed = PixelType::from_gl(ty).is_some_and(|t| t.is_packed());
+            let e = if packed { GlError::InvalidOperation } else { GlError::InvalidEnum };
+            return c.engine.record_error(e);
         };
         let n = match c.engine.pixel_image_extent(width, height, f, t) {
             Ok(n) => n,

@@ -23,6 +23,14 @@
 //! increasing pixel order, a span, is one run without looking further). Within a run each stage
 //! is a dense loop. Spec: OpenGL 1.5 sections 4.1.4 to 4.1.10 and 4.2.2.
 //!
+//! Occlusion queries (section 4.1.6A): with [`FragmentOpsState::count_samples`] set, the
+//! pipeline adds the fragments that passed every test (alpha, stencil, depth; the survivors the
+//! front stages leave, or the kernel's depth passes) to a counter that
+//! [`FragmentPipeline::take_samples_passed`] reads and clears. The count is taken once per batch
+//! from what the stages compute anyway, so the fragment loops do not test the flag; bands on
+//! different threads add into one atomic counter, and integer addition makes the sum the same
+//! whatever the thread count.
+//!
 //! The commonest states skip the stages: a whole-fragment kernel per format, depth code and
 //! colour mode (pipeline/fused.rs: depth-tested opaque writes, over, additive and premultiplied-over
 //! blending on fixed-point buffers) takes each fragment from depth test to write in one loop.
@@ -45,6 +53,7 @@ use crate::reference::{alpha_test_in_8_bits, clamp01};
 use crate::state::{BlendEquation, BlendFactor, FragmentOpsState, LogicOp, StencilOp};
 use crate::{FragmentBatch, BATCH};
 use std::cell::RefCell;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The values stages read, fixed for the draw.
 #[derive(Clone, Debug)]
@@ -120,6 +129,19 @@ pub struct FragmentPipeline {
     reads_dst: bool,
     /// A whole-fragment kernel that replaces the stages for the common states, and its mode.
     kernel: Option<(fused::Mode, fused::Kernel)>,
+    /// Fragments that passed every test since the last [`FragmentPipeline::take_samples_passed`],
+    /// counted only with [`FragmentOpsState::count_samples`].
+    samples: SamplesPassed,
+}
+
+/// A counter bands on several threads add to; a clone starts from the same count.
+#[derive(Debug, Default)]
+struct SamplesPassed(AtomicU64);
+
+impl Clone for SamplesPassed {
+    fn clone(&self) -> Self {
+        SamplesPassed(AtomicU64::new(self.0.load(Ordering::Relaxed)))
+    }
 }
 
 macro_rules! table {
@@ -250,6 +272,7 @@ impl FragmentPipeline {
             color: Vec::new(),
             reads_dst: false,
             kernel: fused::pick(s, fmt, depth_bits, has_stencil),
+            samples: SamplesPassed::default(),
         };
 
         // Fixed-point conversion clamps by itself, so an explicit clamp is needed only where the
@@ -376,6 +399,14 @@ impl FragmentPipeline {
         p
     }
 
+    /// The fragments that passed every per-fragment test (section 4.1.6A) in the batches run
+    /// since the last call, and the counter back to 0. Always 0 unless the state has
+    /// [`FragmentOpsState::count_samples`]. The sum does not depend on how the batches were
+    /// split into bands or threads.
+    pub fn take_samples_passed(&self) -> u64 {
+        self.samples.0.swap(0, Ordering::Relaxed)
+    }
+
     /// The state this pipeline was compiled from.
     pub fn state(&self) -> &FragmentOpsState {
         &self.state
@@ -420,12 +451,22 @@ pub fn process(p: &FragmentPipeline, fb: &mut Framebuffer, batch: &FragmentBatch
 /// [`process`] on the band `view`: fragments are in absolute window coordinates, and one whose
 /// pixel is not in the band (a caller bug) is dropped like one outside the framebuffer.
 pub fn process_view(p: &FragmentPipeline, view: &mut FramebufferView, batch: &FragmentBatch) {
-    if view_target(view) != p.target {
+    let passed = if view_target(view) != p.target {
         let fresh = FragmentPipeline::compile(&p.state, view_target(view));
-        return process_view(&fresh, view, batch);
+        run(&fresh, view, batch)
+    } else {
+        run(p, view, batch)
+    };
+    if p.state.count_samples && passed > 0 {
+        p.samples.0.fetch_add(passed as u64, Ordering::Relaxed);
     }
+}
+
+/// One batch through `p` (compiled for `view`'s target); returns how many fragments passed
+/// every test when `p` counts them (otherwise a number to ignore).
+fn run(p: &FragmentPipeline, view: &mut FramebufferView, batch: &FragmentBatch) -> usize {
     if p.discard_all {
-        return;
+        return 0;
     }
     if let Some((_, kernel)) = p.kernel {
         return kernel(&p.consts, view, batch);
@@ -433,10 +474,10 @@ pub fn process_view(p: &FragmentPipeline, view: &mut FramebufferView, batch: &Fr
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut slot) => {
             let w = slot.get_or_insert_with(|| Box::new(Work::new()));
-            run_batch(p, view, batch, w);
+            run_batch(p, view, batch, w)
         }
         Err(_) => run_batch(p, view, batch, &mut Work::new()),
-    });
+    })
 }
 
 thread_local! {
@@ -444,7 +485,9 @@ thread_local! {
     static SCRATCH: RefCell<Option<Box<Work>>> = const { RefCell::new(None) };
 }
 
-fn run_batch(p: &FragmentPipeline, v: &mut FramebufferView, batch: &FragmentBatch, w: &mut Work) {
+/// The staged path; returns the survivors of the front stages (counted without colour stages
+/// only when the pipeline counts samples).
+fn run_batch(p: &FragmentPipeline, v: &mut FramebufferView, batch: &FragmentBatch, w: &mut Work) -> usize {
     let n = batch.len.min(BATCH);
     w.n = n;
     w.z[..n].copy_from_slice(&batch.z[..n]);
@@ -458,7 +501,7 @@ fn run_batch(p: &FragmentPipeline, v: &mut FramebufferView, batch: &FragmentBatc
         stage(&p.consts, v, w, 0, n);
     }
     if p.color.is_empty() {
-        return;
+        return if p.state.count_samples { w.live[..n].iter().filter(|&&live| live).count() } else { 0 };
     }
     // Pack the survivors together, in order.
     let mut m = 0;
@@ -478,7 +521,7 @@ fn run_batch(p: &FragmentPipeline, v: &mut FramebufferView, batch: &FragmentBatc
     // Fragments in increasing pixel order (a span, the usual case) cannot repeat a pixel.
     if !p.reads_dst || w.idx[..m].windows(2).all(|pair| pair[0] < pair[1]) {
         run(w, v, 0, m);
-        return;
+        return m;
     }
     w.seen.reset();
     let mut start = 0;
@@ -491,6 +534,7 @@ fn run_batch(p: &FragmentPipeline, v: &mut FramebufferView, batch: &FragmentBatc
         }
     }
     run(w, v, start, m);
+    m
 }
 
 /// A small open-addressing set of pixel indices, to cut a batch into runs without repeats.

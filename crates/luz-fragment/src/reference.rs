@@ -2,7 +2,7 @@
 //! the order OpenGL 1.5 section 4.1 gives (figure 4.1), reading the state directly.
 //!
 //! In: the draw's [`FragmentOpsState`], a framebuffer and a batch. Out: the framebuffer after
-//! each fragment in turn. Invariants: the arithmetic is the shared [`crate::ops`], so this and
+//! each fragment in turn, and how many fragments passed every test (section 4.1.6A). Invariants: the arithmetic is the shared [`crate::ops`], so this and
 //! [`crate::process`] must agree bit for bit; fragments outside the framebuffer are dropped.
 //! Order: clamp (fixed-point buffers, or float buffers with clamping on), alpha test, stencil
 //! test, depth test (with the stencil actions for depth fail / pass), blending or logic op,
@@ -36,11 +36,14 @@ pub(crate) fn alpha_test_in_8_bits(fmt: ColorFormat) -> bool {
     fmt == ColorFormat::Rgba8
 }
 
-/// Apply the per-fragment operations to every fragment of `batch`, in order.
-pub fn process_reference(s: &FragmentOpsState, fb: &mut Framebuffer, batch: &FragmentBatch) {
+/// Apply the per-fragment operations to every fragment of `batch`, in order. Returns how many
+/// fragments passed every test (reached blending): what a SAMPLES_PASSED query counts
+/// (section 4.1.6A: "when the depth test passes or is disabled"), whatever `count_samples` says.
+pub fn process_reference(s: &FragmentOpsState, fb: &mut Framebuffer, batch: &FragmentBatch) -> u64 {
     let fmt = fb.color.format;
     let clamp = !fmt.is_float() || s.clamp_color;
     let masks = channel_masks(fmt.channel_bits());
+    let mut passed = 0;
     for i in 0..batch.len.min(crate::BATCH) {
         let (x, y) = (batch.x[i], batch.y[i]);
         if !fb.contains(x, y) {
@@ -97,6 +100,7 @@ pub fn process_reference(s: &FragmentOpsState, fb: &mut Framebuffer, batch: &Fra
         if !depth_pass {
             continue;
         }
+        passed += 1;
         // Sections 4.1.8 to 4.1.10 and 4.2.2: blend or logic op, colour mask, write.
         let dst_raw = fb.raw_at(idx);
         let mut out = if let Some(op) = s.logic_op {
@@ -148,4 +152,5 @@ pub fn process_reference(s: &FragmentOpsState, fb: &mut Framebuffer, batch: &Fra
         }
         fb.set_raw(idx, out);
     }
+    passed
 }

@@ -288,6 +288,9 @@ pub struct FragmentOpsState {
     /// (GL_CLAMP_FRAGMENT_COLOR; OSMesaColorClamp). Fixed-point buffers always clamp.
     /// GL 1.5 always clamps, so the default is true; Mesa's OSMesa default (FIXED_ONLY) is false.
     pub clamp_color: bool,
+    /// Whether the pipeline counts the fragments that pass every test (a SAMPLES_PASSED query
+    /// is active, section 4.1.6A): [`crate::FragmentPipeline::take_samples_passed`] reads them.
+    pub count_samples: bool,
 }
 
 impl Default for FragmentOpsState {
@@ -301,6 +304,7 @@ impl Default for FragmentOpsState {
             logic_op: None,
             color_mask: [true; 4],
             clamp_color: true,
+            count_samples: false,
         }
     }
 }

@@ -27,8 +27,9 @@ use crate::view::FramebufferView;
 use crate::{FragmentBatch, BATCH};
 use luz_core::CompareFunc;
 
-/// A kernel: the whole per-fragment work for one batch on one band.
-pub(super) type Kernel = fn(&Consts, &mut FramebufferView, &FragmentBatch);
+/// A kernel: the whole per-fragment work for one batch on one band; returns how many fragments
+/// passed the depth test (all that reach it pass every other test), for occlusion queries.
+pub(super) type Kernel = fn(&Consts, &mut FramebufferView, &FragmentBatch) -> usize;
 
 /// The colour operations with a kernel: a plain write, or FUNC_ADD blending with one
 /// (source, destination) factor pair for all four channels.
@@ -143,7 +144,7 @@ pub(super) fn pick(
 
 /// Every fragment of `b` in order: depth code `D` (as the staged depth stage: func, + 8 without
 /// depth writes, 16 without a depth test), then colour mode `M` ([`Mode`] discriminant).
-fn kernel<P: Pixel, const D: u8, const M: u8>(_: &Consts, v: &mut FramebufferView, b: &FragmentBatch) {
+fn kernel<P: Pixel, const D: u8, const M: u8>(_: &Consts, v: &mut FramebufferView, b: &FragmentBatch) -> usize {
     let (width, y0, y1) = (v.width, v.y0, v.y1);
     let bits = v.depth_bits;
     let color = &mut *v.color;
@@ -151,6 +152,7 @@ fn kernel<P: Pixel, const D: u8, const M: u8>(_: &Consts, v: &mut FramebufferVie
     let mode = [Mode::Write, Mode::Over, Mode::Add, Mode::PremultipliedOver][M as usize];
     let (sf, df) = mode.factors();
     let one = (1u32 << P::BLEND_BITS) - 1;
+    let mut passed = 0;
     for i in 0..b.len.min(BATCH) {
         let (x, y) = (b.x[i], b.y[i]);
         if x < 0 || y < 0 || x as u32 >= width || (y as u32) < y0 || y as u32 >= y1 {
@@ -158,8 +160,8 @@ fn kernel<P: Pixel, const D: u8, const M: u8>(_: &Consts, v: &mut FramebufferVie
         }
         let idx = (y as u32 - y0) as usize * width as usize + x as usize;
         if D != 16 {
-            let Some(db) = depth.as_deref_mut() else { return };
-            let Some(stored) = db.get_mut(idx) else { return };
+            let Some(db) = depth.as_deref_mut() else { return passed };
+            let Some(stored) = db.get_mut(idx) else { return passed };
             let z = depth_to_fixed(b.z[i], bits);
             if !compare_code(D, z, *stored) {
                 continue;
@@ -168,7 +170,8 @@ fn kernel<P: Pixel, const D: u8, const M: u8>(_: &Consts, v: &mut FramebufferVie
                 *stored = z;
             }
         }
-        let Some(px) = color.get_mut(idx * P::BPP..) else { return };
+        passed += 1;
+        let Some(px) = color.get_mut(idx * P::BPP..) else { return passed };
         if mode == Mode::Write {
             P::store_raw(px, P::encode(b.color[i]));
         } else {
@@ -190,4 +193,5 @@ fn kernel<P: Pixel, const D: u8, const M: u8>(_: &Consts, v: &mut FramebufferVie
             P::store_raw(px, P::narrow(out));
         }
     }
+    passed
 }

@@ -26,7 +26,8 @@ fn run(s: &FragmentOpsState, fb: &Framebuffer, batch: &FragmentBatch) -> Framebu
     let mut b = fb.clone();
     let p = FragmentPipeline::new(s, fb);
     process(&p, &mut a, batch);
-    process_reference(s, &mut b, batch);
+    let passed = process_reference(s, &mut b, batch);
+    assert_eq!(p.take_samples_passed(), if s.count_samples { passed } else { 0 }, "samples passed for {s:?}");
     assert_eq!(a.color.data, b.color.data, "colour: pipeline vs reference for {s:?}");
     assert_eq!(a.depth.as_ref().map(|d| d.data.clone()), b.depth.as_ref().map(|d| d.data.clone()), "depth");
     assert_eq!(a.stencil.as_ref().map(|d| d.data.clone()), b.stencil.as_ref().map(|d| d.data.clone()), "stencil");
@@ -675,6 +676,7 @@ fn random_state(r: &mut Rng) -> FragmentOpsState {
             blend: if r.below(5) == 0 { None } else { Some(blend) },
             logic_op: if r.below(6) == 0 { Some(LogicOp::Copy) } else { None },
             clamp_color: r.bool(),
+            count_samples: r.below(4) != 0,
             ..Default::default()
         };
     }
@@ -712,6 +714,7 @@ fn random_state(r: &mut Rng) -> FragmentOpsState {
         logic_op: if r.below(5) == 0 { Some(LogicOp::ALL[r.below(16)]) } else { None },
         color_mask: if r.below(3) == 0 { [r.bool(), r.bool(), r.bool(), r.bool()] } else { [true; 4] },
         clamp_color: r.below(3) != 0,
+        count_samples: r.below(4) != 0,
     }
 }
 
@@ -761,16 +764,21 @@ fn sweep_case(seed: u64) -> Option<(ColorFormat, fused::Mode)> {
             batch.color[i] = [r.color(), r.color(), r.color(), r.color()];
         }
         process(&p, &mut a, &batch);
-        process_reference(&state, &mut b, &batch);
+        let whole = p.take_samples_passed();
+        let passed = process_reference(&state, &mut b, &batch);
+        let expected = if state.count_samples { passed } else { 0 };
+        assert_eq!(whole, expected, "samples passed: seed {seed}, state {state:?}, {format:?}");
         // Every band sees the whole batch and must drop the fragments of other bands.
         for v in banded.bands_mut(rows).iter_mut() {
             process_view(&p, v, &batch);
         }
+        assert_eq!(p.take_samples_passed(), expected, "samples passed by bands: seed {seed}");
         // Or each band gets only its own fragments, as the engine's tiles hand them over.
         for v in split.bands_mut(rows).iter_mut() {
             let part = band_part(&batch, v.y0, v.y1);
             process_view(&p, v, &part);
         }
+        assert_eq!(p.take_samples_passed(), expected, "samples passed by split bands: seed {seed}");
         assert_eq!(a.color.data, b.color.data, "colour differs: seed {seed}, state {state:?}, {format:?}");
         for (fb, how) in [(&banded, "whole batch"), (&split, "split batch")] {
             let same = fb.color.data == a.color.data
@@ -903,6 +911,7 @@ fn bands_on_threads_equal_the_whole_framebuffer() {
         for b in &batches {
             process(&p, &mut whole, b);
         }
+        let passed = p.take_samples_passed();
         let rows = [1u32, 7, 16, 64][case % 4];
         std::thread::scope(|scope| {
             for mut v in fb.bands_mut(rows) {
@@ -918,5 +927,110 @@ fn bands_on_threads_equal_the_whole_framebuffer() {
         assert_eq!(fb.color.data, whole.color.data, "colour: case {case}, {rows} rows, {state:?}");
         assert_eq!(fb.depth.as_ref().unwrap().data, whole.depth.as_ref().unwrap().data, "depth: case {case}");
         assert_eq!(fb.stencil.as_ref().unwrap().data, whole.stencil.as_ref().unwrap().data, "stencil: case {case}");
+        assert_eq!(p.take_samples_passed(), passed, "samples passed: case {case}, {rows} rows");
+    }
+}
+
+/// The spans of a `w` x `h` rectangle at depth `z`, as batches.
+fn rect_batches(x0: i32, y0: i32, w: i32, h: i32, z: impl Fn(i32, i32) -> f32) -> Vec<FragmentBatch> {
+    let mut out = Vec::new();
+    let mut batch = FragmentBatch::new();
+    for y in y0..y0 + h {
+        for x in x0..x0 + w {
+            if !batch.push(x, y, z(x, y), SRC) {
+                out.push(core::mem::take(&mut batch));
+                batch.push(x, y, z(x, y), SRC);
+            }
+        }
+    }
+    out.push(batch);
+    out
+}
+
+/// Runs `batches` through the pipeline of `s` and the reference on copies of `fb`; both counts
+/// (section 4.1.6A) must be `expected`.
+fn count(s: FragmentOpsState, fb: &Framebuffer, batches: &[FragmentBatch], expected: u64) {
+    let s = FragmentOpsState { count_samples: true, ..s };
+    let (mut a, mut b) = (fb.clone(), fb.clone());
+    let p = FragmentPipeline::new(&s, fb);
+    let mut reference = 0;
+    for batch in batches {
+        process(&p, &mut a, batch);
+        reference += process_reference(&s, &mut b, batch);
+    }
+    assert_eq!(p.take_samples_passed(), expected, "pipeline, {s:?}");
+    assert_eq!(p.take_samples_passed(), 0, "taking the count clears it");
+    assert_eq!(reference, expected, "reference, {s:?}");
+}
+
+#[test]
+fn samples_passed_counts_hand_worked_rectangles() {
+    let mut fb = Framebuffer::new(16, 16, ColorFormat::Rgba8, 24, 8, 0).unwrap();
+    fb.depth.as_mut().unwrap().data.fill(depth_to_fixed(1.0, 24));
+    let quad = rect_batches(2, 3, 10, 10, |_, _| 0.5);
+    // No test enabled: every fragment of the 10 x 10 quad counts.
+    count(FragmentOpsState::default(), &fb, &quad, 100);
+    // The same without counting: nothing is added.
+    let p = FragmentPipeline::new(&FragmentOpsState::default(), &fb);
+    process(&p, &mut fb.clone(), &quad[0]);
+    assert_eq!(p.take_samples_passed(), 0);
+    // Fragments partly off the framebuffer (pixel ownership) do not count: 4 of 10 columns.
+    count(FragmentOpsState::default(), &fb, &rect_batches(12, 0, 10, 10, |_, _| 0.5), 40);
+    // Half the quad behind stored depth 0.25 (its left five columns): 50 pass LESS.
+    let mut half = fb.clone();
+    for y in 3..13 {
+        for x in 2..7 {
+            let i = half.index(x, y);
+            half.depth.as_mut().unwrap().data[i] = depth_to_fixed(0.25, 24);
+        }
+    }
+    let less = FragmentOpsState { depth_test: Some(CompareFunc::Less), ..Default::default() };
+    count(less, &half, &quad, 50);
+    // Through a kernel (opaque, depth-tested) and through the stages (colour mask off, blending
+    // with a float factor, a logic op) the counts agree.
+    count(FragmentOpsState { color_mask: [false; 4], ..less }, &half, &quad, 50);
+    count(FragmentOpsState { logic_op: Some(LogicOp::Xor), ..less }, &half, &quad, 50);
+    count(FragmentOpsState { depth_write: false, ..blend(BlendFactor::ConstantColor, BlendFactor::One, BlendEquation::Add) }, &half, &quad, 100);
+    // Depth test disabled: all count, whatever the depth buffer holds.
+    count(FragmentOpsState::default(), &half, &quad, 100);
+    // Two layers at one depth with LESS: the second layer fails everywhere.
+    let twice: Vec<_> = quad.iter().chain(quad.iter()).cloned().collect();
+    count(less, &fb, &twice, 100);
+    count(FragmentOpsState { depth_test: Some(CompareFunc::Lequal), ..less }, &fb, &twice, 200);
+    // A stencil test that fails counts nothing, and one that passes everything counts it all.
+    let never = StencilState { func: CompareFunc::Never, ..Default::default() };
+    count(FragmentOpsState { stencil: Some(never), ..less }, &fb, &quad, 0);
+    let always = StencilState { func: CompareFunc::Always, ..never };
+    count(FragmentOpsState { stencil: Some(always), ..less }, &half, &quad, 50);
+    // Alpha test: SRC alpha is 0.75, so GREATER 0.5 passes and LESS 0.5 fails; NEVER drops all.
+    count(FragmentOpsState { alpha_test: Some((CompareFunc::Greater, 0.5)), ..Default::default() }, &fb, &quad, 100);
+    count(FragmentOpsState { alpha_test: Some((CompareFunc::Less, 0.5)), ..Default::default() }, &fb, &quad, 0);
+    count(FragmentOpsState { alpha_test: Some((CompareFunc::Never, 0.5)), ..Default::default() }, &fb, &quad, 0);
+    count(FragmentOpsState { depth_test: Some(CompareFunc::Never), ..Default::default() }, &fb, &quad, 0);
+}
+
+#[test]
+fn samples_passed_of_bands_on_threads_add_up() {
+    let mut fb = Framebuffer::new(10, 10, ColorFormat::Rgba8, 24, 0, 0).unwrap();
+    fb.depth.as_mut().unwrap().data.fill(depth_to_fixed(0.5, 24));
+    // Depth rises with y: rows 0 to 4 (z < 0.5) pass LESS, rows 5 to 9 do not.
+    let quad = rect_batches(0, 0, 10, 10, |_, y| y as f32 / 10.0 + 0.05);
+    let s = FragmentOpsState { depth_test: Some(CompareFunc::Less), count_samples: true, ..Default::default() };
+    let p = FragmentPipeline::new(&s, &fb);
+    for threads in 1..=3usize {
+        let mut copy = fb.clone();
+        let rows = 10u32.div_ceil(threads as u32);
+        std::thread::scope(|scope| {
+            for mut v in copy.bands_mut(rows) {
+                let (p, quad) = (&p, &quad);
+                scope.spawn(move || {
+                    for b in quad {
+                        let part = band_part(b, v.y0, v.y1);
+                        process_view(p, &mut v, &part);
+                    }
+                });
+            }
+        });
+        assert_eq!(p.take_samples_passed(), 50, "{threads} threads");
     }
 }

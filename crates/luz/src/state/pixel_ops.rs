@@ -80,6 +80,7 @@ impl PixelOpsState {
             logic_op: self.logic_op_enabled.then_some(self.logic_op),
             color_mask: self.color_mask,
             clamp_color: self.clamp_fragment_color,
+            count_samples: false,
         }
     }
 }

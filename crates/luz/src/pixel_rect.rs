@@ -603,8 +603,9 @@ impl Context {
             fb.depth.is_some(),
             fb.stencil.is_some(),
         );
-        let pipe = FragmentPipeline::new(&ops, fb);
-        crate::framebuffer::for_each_draw_buffer(fb, self.state.draw_buffer, |fb| op(fb, &pipe));
+        let pipe = FragmentPipeline::new(&self.queries.counted(ops), fb);
+        self.queries
+            .draw_counted(fb, self.state.draw_buffer, &pipe, |fb| op(fb, &pipe));
     }
 
     /// Runs `op` once with the framebuffer locked (stencil writes touch no colour buffer).
@@ -854,5 +855,62 @@ mod tests {
         c.draw_pixels(&img).unwrap();
         let fb = c.framebuffer().unwrap();
         assert_eq!(fb.stencil.as_ref().unwrap().data[..3], [0x0f, 0x05, 0]);
+    }
+
+    #[test]
+    fn read_pixels_applies_the_transfer() {
+        let mut c = ctx(2, 1);
+        {
+            let mut fb = c.framebuffer().unwrap();
+            fb.set_raw(0, [100, 200, 0, 255]);
+            fb.stencil.as_mut().unwrap().data[0] = 3;
+        }
+        c.state.pixel_transfer.scale[0] = 0.5;
+        c.state.pixel_transfer.bias[1] = 0.5;
+        let mut out = [0u8; 4];
+        c.read_pixels(
+            0,
+            0,
+            1,
+            1,
+            PixelFormat::Rgba,
+            PixelType::UnsignedByte,
+            &mut out,
+        )
+        .unwrap();
+        // 100 / 255 * 0.5 = 50 / 255; 200 / 255 + 0.5 clamps to 1.
+        assert_eq!(out, [50, 255, 0, 255]);
+        c.state.pixel_transfer.index_offset = 2;
+        let mut s = [0u8; 1];
+        c.read_pixels(
+            0,
+            0,
+            1,
+            1,
+            PixelFormat::StencilIndex,
+            PixelType::UnsignedByte,
+            &mut s,
+        )
+        .unwrap();
+        assert_eq!(s, [5]);
+    }
+
+    #[test]
+    fn copy_pixels_depth_stencil_copies_both() {
+        let mut c = ctx(4, 1);
+        {
+            let mut fb = c.framebuffer().unwrap();
+            fb.depth.as_mut().unwrap().data[0] = 1000;
+            fb.stencil.as_mut().unwrap().data[0] = 7;
+        }
+        // The depth fragments need the depth test (ALWAYS) to be written.
+        c.state.ops.depth_test_enabled = true;
+        c.state.ops.depth_func = luz_core::CompareFunc::Always;
+        c.state.raster_pos.window = [2.0, 0.0, 0.0];
+        c.copy_pixels(0, 0, 1, 1, CopyPixelsType::DepthStencil)
+            .unwrap();
+        let fb = c.framebuffer().unwrap();
+        assert_eq!(fb.depth.as_ref().unwrap().data[2], 1000);
+        assert_eq!(fb.stencil.as_ref().unwrap().data[2], 7);
     }
 }

@@ -9,7 +9,8 @@
 //!
 //! Rules (spec, and Mesa 22 where the spec leaves room):
 //! - Nothing is drawn while the raster position is invalid (no error). glBitmap then does not
-//!   move the raster position either (Mesa returns before).
+//!   move the raster position either (Mesa returns before). Nothing is drawn outside RENDER
+//!   mode either (feedback tokens for these commands are not written yet).
 //! - glDrawPixels and glCopyPixels place the image at the raster position rounded to the nearest
 //!   integer, halves away from zero (Mesa's IROUND / lroundf, "to match SGI"); group (n, m) then
 //!   covers the pixels whose centres (x + 1/2, y + 1/2) satisfy
@@ -336,7 +337,7 @@ impl Context {
             ImageData::Stencil(_) if !has_stencil => return Err(GlError::InvalidOperation),
             _ => {}
         }
-        if !self.state.raster_pos.valid || img.width == 0 || img.height == 0 {
+        if !self.state.raster_pos.valid || img.width == 0 || img.height == 0 || !self.renders() {
             return Ok(());
         }
         let t = &self.state.pixel_transfer;
@@ -393,7 +394,7 @@ impl Context {
             }
             _ => {}
         }
-        if !self.state.raster_pos.valid || width == 0 || height == 0 {
+        if !self.state.raster_pos.valid || width == 0 || height == 0 || !self.renders() {
             return Ok(());
         }
         if ty == CopyPixelsType::DepthStencil {
@@ -461,7 +462,9 @@ impl Context {
         if !self.state.raster_pos.valid {
             return Ok(());
         }
-        if let Some(bits) = bits.filter(|b| width > 0 && height > 0 && b.len() >= width * height) {
+        let drawn =
+            bits.filter(|b| self.renders() && width > 0 && height > 0 && b.len() >= width * height);
+        if let Some(bits) = drawn {
             let rp = self.state.raster_pos;
             const EPSILON: f64 = 0.0001;
             let bx = (rp.window[0] as f64 - xorig as f64 + EPSILON).floor();
@@ -582,6 +585,12 @@ impl Context {
     }
 
     // ---- framebuffer access ----
+
+    /// Whether the render mode is RENDER: in SELECT and FEEDBACK modes pixel rectangles and
+    /// bitmaps write no pixel (section 5.2, 5.3), and a bitmap still moves the raster position.
+    fn renders(&self) -> bool {
+        self.render_mode == luz_core::gl::RENDER
+    }
 
     /// Whether the bound framebuffer has a depth and a stencil buffer.
     fn has_depth_stencil(&self) -> (bool, bool) {

@@ -41,6 +41,7 @@ const KNOWN: &[(&str, &[&str])] = &[
     ("GL_EXT_packed_pixels", &[]),
     ("GL_ARB_window_pos", &["glWindowPos2sARB", "glWindowPos2fvARB", "glWindowPos3dARB", "glWindowPos3ivARB"]),
     ("GL_MESA_window_pos", &["glWindowPos2iMESA", "glWindowPos3fvMESA", "glWindowPos4dMESA", "glWindowPos4svMESA"]),
+    ("GL_ARB_occlusion_query", &["glGenQueriesARB", "glDeleteQueriesARB", "glIsQueryARB", "glBeginQueryARB", "glEndQueryARB", "glGetQueryivARB", "glGetQueryObjectivARB", "glGetQueryObjectuivARB"]),
 ];
 
 fn advertised() -> Vec<String> {

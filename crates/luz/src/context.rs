@@ -56,6 +56,8 @@ pub struct Context {
     pub(crate) cache: DrawCache,
     /// The vertex columns of the last glBegin/glEnd, kept for their capacity.
     pub(crate) cache_input: VertexInput,
+    /// Query objects and the active occlusion query (crate::query).
+    pub(crate) queries: crate::query::Queries,
     /// Whether a drawable has been bound yet (the first binding sets viewport and scissor).
     pub(crate) bound_once: bool,
     /// glRenderMode: luz renders only (selection and feedback arrive with a later issue).
@@ -78,6 +80,7 @@ impl Context {
             client_attrib_stack: Vec::new(),
             cache: DrawCache::default(),
             cache_input: VertexInput::default(),
+            queries: Default::default(),
             bound_once: false,
             render_mode: luz_core::gl::RENDER,
         }

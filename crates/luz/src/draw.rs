@@ -94,7 +94,7 @@ impl Context {
         let has_depth = fb.depth.is_some();
         let has_stencil = fb.stencil.is_some();
         let depth_bits = fb.depth.as_ref().map(|d| d.bits).unwrap_or(0);
-        let ops = FragmentPipeline::new(&crate::pixels::drawn_fragment_ops(st, has_depth, has_stencil), fb);
+        let ops = FragmentPipeline::new(&self.queries.counted(crate::pixels::drawn_fragment_ops(st, has_depth, has_stencil)), fb);
         let r = &st.raster;
         let t = &st.transform;
         // Section 3.5.5: r is the smallest difference the depth buffer resolves.
@@ -129,7 +129,7 @@ impl Context {
             offset_line: offset(r.offset_line),
             offset_point: offset(r.offset_point),
         };
-        crate::framebuffer::for_each_draw_buffer(fb, st.draw_buffer, |fb| render(&rs, fb, mode, pv, idx));
+        self.queries.draw_counted(fb, st.draw_buffer, &rs.ops, |fb| render(&rs, fb, mode, pv, idx));
     }
 
     /// glClear (section 4.2.3): the buffers in `mask`, inside the scissor box.

@@ -33,6 +33,7 @@ pub mod pipeline;
 pub mod pixel_rect;
 pub mod pixel_transfer;
 pub mod pixels;
+pub mod query;
 mod raster_pos;
 pub mod shared;
 pub mod state;

@@ -10,9 +10,6 @@
 //! - Selection and feedback (sections 5.2, 5.3): glSelectBuffer, glFeedbackBuffer,
 //!   glPassThrough, glInitNames, glLoadName, glPushName, glPopName (glRenderMode exists and
 //!   refuses SELECT and FEEDBACK the same way).
-//! - Occlusion queries (section 4.1.6A): glGenQueries, glDeleteQueries, glIsQuery (returns
-//!   GL_FALSE), glBeginQuery, glEndQuery, glGetQueryiv, glGetQueryObjectiv,
-//!   glGetQueryObjectuiv.
 //!
 //! The imaging subset (glColorTable, glConvolutionFilter, glHistogram, glMinmax and the rest of
 //! section 3.6.2) is optional and GL_ARB_imaging is not advertised, so those commands are not
@@ -58,16 +55,6 @@ absent!(glLoadName(name: u32));
 absent!(glPushName(name: u32));
 absent!(glPopName());
 
-// ---- occlusion queries (section 4.1.6A) ----
-
-absent!(glGenQueries(n: i32, ids: *mut u32));
-absent!(glDeleteQueries(n: i32, ids: *const u32));
-absent!(glIsQuery(id: u32) -> u8 = 0);
-absent!(glBeginQuery(target: u32, id: u32));
-absent!(glEndQuery(target: u32));
-absent!(glGetQueryiv(target: u32, pname: u32, params: *mut i32));
-absent!(glGetQueryObjectiv(id: u32, pname: u32, params: *mut i32));
-absent!(glGetQueryObjectuiv(id: u32, pname: u32, params: *mut u32));
 
 // ---- multisample coverage (section 4.1.3) ----
 

@@ -7,6 +7,7 @@ pub mod get;
 pub mod immediate;
 pub mod misc;
 pub mod pixels;
+pub mod query;
 pub mod raster_pos;
 pub mod state;
 pub mod texture;

@@ -61,6 +61,8 @@ pub struct GlContext {
     pub osmesa_format: u32,
     /// The thread that has it current, 0 for none (a context is current in one thread at most).
     pub owner: std::sync::atomic::AtomicU64,
+    /// The program's selection and feedback buffers (gl::select).
+    pub select: gl::select::ClientBuffers,
 }
 
 thread_local! {

@@ -174,6 +174,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut GlConte
         surface: Surface::None,
         osmesa_format: format,
         owner: std::sync::atomic::AtomicU64::new(0),
+        select: Default::default(),
     };
     Box::into_raw(Box::new(ctx))
 }

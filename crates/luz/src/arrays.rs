@@ -28,7 +28,7 @@
 use crate::buffer::{Buffer, BufferAccess, BufferTarget, BufferUsage, MAX_BUFFER_SIZE};
 use crate::context::Context;
 use crate::limits::MAX_TEXTURE_UNITS;
-use crate::pipeline::{process_vertices, DrawSetup, ProcessedVertices};
+use crate::pipeline::{process_vertices, ProcessedVertices};
 use crate::shared::lock;
 use crate::state::arrays::{ArrayKind, ArrayType, ClientArray};
 use crate::state::current::{CurrentAttribs, VertexInput};
@@ -827,10 +827,10 @@ impl Context {
         let Some(rows) = rows else {
             return self.draw_vertices(mode, input, ProcessedVertices::default());
         };
-        if self.fb.is_none() || self.render_mode != gl::RENDER {
+        if self.fb.is_none() {
             return Ok(());
         }
-        let setup = DrawSetup::new(&self.state, true);
+        let setup = self.draw_setup(true);
         let mut pv = ProcessedVertices::default();
         process_vertices(&setup, input, &mut self.cache, &mut pv);
         self.render_processed(&setup, mode, &mut pv, rows);

@@ -60,8 +60,10 @@ pub struct Context {
     pub(crate) queries: crate::query::Queries,
     /// Whether a drawable has been bound yet (the first binding sets viewport and scissor).
     pub(crate) bound_once: bool,
-    /// glRenderMode: luz renders only (selection and feedback arrive with a later issue).
+    /// glRenderMode: RENDER, SELECT or FEEDBACK (crate::select keeps it in step).
     pub(crate) render_mode: u32,
+    /// Selection and feedback state and results (crate::select).
+    pub(crate) select: crate::select::SelectFeedback,
 }
 
 impl Context {
@@ -83,6 +85,7 @@ impl Context {
             queries: Default::default(),
             bound_once: false,
             render_mode: luz_core::gl::RENDER,
+            select: Default::default(),
         }
     }
 

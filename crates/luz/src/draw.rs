@@ -129,6 +129,11 @@ impl Context {
             offset_line: offset(r.offset_line),
             offset_point: offset(r.offset_point),
         };
+        if self.select.recording() {
+            // SELECT and FEEDBACK: the primitives go to crate::select, once, and draw nothing.
+            crate::pipeline::raster::render_recorded(&rs, fb, &mut self.select, mode, pv, idx);
+            return;
+        }
         self.queries.draw_counted(fb, st.draw_buffer, &rs.ops, |fb| render(&rs, fb, mode, pv, idx));
     }
 

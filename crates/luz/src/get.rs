@@ -249,7 +249,7 @@ fn constant(pname: u32) -> Option<GetValue> {
         gl::MAX_TEXTURE_UNITS => int(limits::MAX_TEXTURE_UNITS as i64),
         // Mesa's values for the features whose commands are still absent.
         gl::MAX_PIXEL_MAP_TABLE => int(256),
-        gl::MAX_NAME_STACK_DEPTH => int(64),
+        gl::MAX_NAME_STACK_DEPTH => int(crate::select::MAX_NAME_STACK_DEPTH as i64),
         gl::MAX_EVAL_ORDER => int(30),
         gl::MAX_LIST_NESTING => int(limits::MAX_LIST_NESTING as i64),
         gl::MAX_VIEWPORT_DIMS => Some(GetValue::Ints(vec![limits::MAX_VIEWPORT_DIM as i64; 2])),
@@ -271,9 +271,6 @@ fn constant(pname: u32) -> Option<GetValue> {
         | gl::INDEX_ARRAY_COUNT_EXT
         | gl::TEXTURE_COORD_ARRAY_COUNT_EXT
         | gl::EDGE_FLAG_ARRAY_COUNT_EXT => int(0),
-        // Selection and feedback (table 6.31) while they are absent.
-        gl::NAME_STACK_DEPTH | gl::SELECTION_BUFFER_SIZE | gl::FEEDBACK_BUFFER_SIZE => int(0),
-        gl::FEEDBACK_BUFFER_TYPE => Some(GetValue::enum1(gl::GL_2D)),
         _ => None,
     }
 }
@@ -320,8 +317,9 @@ impl BufferParam {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PointerQuery {
     Array(ArrayKind),
-    /// GL_FEEDBACK_BUFFER_POINTER, GL_SELECTION_BUFFER_POINTER: always null in luz.
-    Absent,
+    /// GL_FEEDBACK_BUFFER_POINTER, GL_SELECTION_BUFFER_POINTER (crate::select).
+    FeedbackBuffer,
+    SelectionBuffer,
 }
 
 impl PointerQuery {
@@ -338,7 +336,8 @@ impl PointerQuery {
             gl::INDEX_ARRAY_POINTER => Index,
             gl::EDGE_FLAG_ARRAY_POINTER => EdgeFlag,
             gl::TEXTURE_COORD_ARRAY_POINTER => TexCoord(client_unit),
-            gl::FEEDBACK_BUFFER_POINTER | gl::SELECTION_BUFFER_POINTER => return Some(PointerQuery::Absent),
+            gl::FEEDBACK_BUFFER_POINTER => return Some(PointerQuery::FeedbackBuffer),
+            gl::SELECTION_BUFFER_POINTER => return Some(PointerQuery::SelectionBuffer),
             _ => return None,
         }))
     }
@@ -528,6 +527,11 @@ impl Context {
             gl::ATTRIB_STACK_DEPTH => GetValue::int(self.attrib_stack_depth() as i64),
             gl::CLIENT_ATTRIB_STACK_DEPTH => GetValue::int(self.client_attrib_stack_depth() as i64),
             gl::RENDER_MODE => GetValue::enum1(self.render_mode),
+            // ---- selection and feedback (table 6.31) ----
+            gl::NAME_STACK_DEPTH => GetValue::int(self.name_stack_depth() as i64),
+            gl::SELECTION_BUFFER_SIZE => GetValue::int(self.select.select_size as i64),
+            gl::FEEDBACK_BUFFER_SIZE => GetValue::int(self.select.feedback_size as i64),
+            gl::FEEDBACK_BUFFER_TYPE => GetValue::enum1(self.select.feedback_type.to_gl()),
             _ => return None,
         };
         Some(v)
@@ -637,13 +641,14 @@ impl Context {
         Ok(())
     }
 
-    /// glGetPointerv: the address (or buffer offset) an array pointer call gave; 0 for the
-    /// feedback and selection buffers, which luz does not have yet.
+    /// glGetPointerv: the address (or buffer offset) an array pointer call, glFeedbackBuffer or
+    /// glSelectBuffer gave.
     pub fn get_pointer(&self, q: PointerQuery) -> GlResult<usize> {
         self.outside_begin_end()?;
         Ok(match q {
             PointerQuery::Array(k) => self.state.arrays.get(k).pointer,
-            PointerQuery::Absent => 0,
+            PointerQuery::FeedbackBuffer => self.select.feedback_address,
+            PointerQuery::SelectionBuffer => self.select.select_address,
         })
     }
 

@@ -7,7 +7,7 @@
 //! the others return GL_INVALID_OPERATION from their own methods.
 
 use crate::context::{Context, Immediate};
-use crate::pipeline::{process_vertices, DrawSetup, ProcessedVertices};
+use crate::pipeline::{process_vertices, ProcessedVertices};
 use crate::state::current::VertexInput;
 use crate::state::raster::PrimitiveMode;
 use luz_core::{Face, GlError, GlResult, Vec3, Vec4};
@@ -96,7 +96,7 @@ impl Context {
     /// material, so they go through the vertex stage first.
     pub fn material(&mut self, face: Face, pname: MaterialParam, params: &[f32]) -> GlResult {
         if self.immediate.is_some() {
-            let setup = DrawSetup::new(&self.state, true);
+            let setup = self.draw_setup(true);
             let imm = self.immediate.as_mut().expect("checked above");
             if !imm.input.is_empty() {
                 process_vertices(&setup, &imm.input, &mut self.cache, &mut imm.processed);
@@ -117,10 +117,10 @@ impl Context {
 
     /// Draws `input` (whose first vertices may already be in `processed`).
     pub(crate) fn draw_vertices(&mut self, mode: PrimitiveMode, input: &VertexInput, mut processed: ProcessedVertices) -> GlResult {
-        if self.fb.is_none() || self.render_mode != luz_core::gl::RENDER {
+        if self.fb.is_none() {
             return Ok(());
         }
-        let setup = DrawSetup::new(&self.state, true);
+        let setup = self.draw_setup(true);
         process_vertices(&setup, input, &mut self.cache, &mut processed);
         let n = processed.edge.len() as u32;
         let idx: Vec<u32> = (0..n).collect();

@@ -35,6 +35,7 @@ pub mod pixel_transfer;
 pub mod pixels;
 pub mod query;
 mod raster_pos;
+pub mod select;
 pub mod shared;
 pub mod state;
 pub mod textures;

@@ -321,18 +321,11 @@ impl Context {
 
     // ---- glRenderMode (section 5.2) ----
 
-    /// glRenderMode. RENDER returns 0 (leaving render mode returns 0 too). Selection and
-    /// feedback are not implemented yet: asking for them is InvalidOperation and the context
-    /// stays in RENDER mode, so nothing is drawn silently wrong. Not compiled into lists.
+    /// glRenderMode: leaving RENDER returns 0, leaving SELECT the hit count and leaving
+    /// FEEDBACK the value count (-1 on overflow); see crate::select. Not compiled into lists.
     pub fn render_mode(&mut self, mode: RenderMode) -> GlResult<i32> {
         self.outside_begin_end()?;
-        match mode {
-            RenderMode::Render => {
-                self.render_mode = gl::RENDER;
-                Ok(0)
-            }
-            RenderMode::Select | RenderMode::Feedback => Err(GlError::InvalidOperation),
-        }
+        self.switch_render_mode(mode)
     }
 
     // ---- glSampleCoverage (section 4.1.3) ----
@@ -1358,6 +1351,7 @@ mod tests {
     fn render_mode_and_sample_coverage() {
         let mut c = ctx(full());
         assert_eq!(c.render_mode(RenderMode::Render), Ok(0));
+        // Without a selection or feedback buffer (crate::select).
         assert_eq!(
             c.render_mode(RenderMode::Select),
             Err(GlError::InvalidOperation)

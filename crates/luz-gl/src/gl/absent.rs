@@ -7,9 +7,6 @@
 //! OSMesaGetProcAddress finds it, validates nothing, records GL_INVALID_OPERATION and changes no
 //! state. None is compiled into a display list. They arrive with a later issue.
 //!
-//! - Selection and feedback (sections 5.2, 5.3): glSelectBuffer, glFeedbackBuffer,
-//!   glPassThrough, glInitNames, glLoadName, glPushName, glPopName (glRenderMode exists and
-//!   refuses SELECT and FEEDBACK the same way).
 //!
 //! The imaging subset (glColorTable, glConvolutionFilter, glHistogram, glMinmax and the rest of
 //! section 3.6.2) is optional and GL_ARB_imaging is not advertised, so those commands are not
@@ -44,16 +41,6 @@ macro_rules! absent {
         }
     };
 }
-
-// ---- selection and feedback (sections 5.2, 5.3) ----
-
-absent!(glSelectBuffer(size: i32, buffer: *mut u32));
-absent!(glFeedbackBuffer(size: i32, ty: u32, buffer: *mut f32));
-absent!(glPassThrough(token: f32));
-absent!(glInitNames());
-absent!(glLoadName(name: u32));
-absent!(glPushName(name: u32));
-absent!(glPopName());
 
 
 // ---- multisample coverage (section 4.1.3) ----

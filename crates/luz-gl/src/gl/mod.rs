@@ -9,6 +9,7 @@ pub mod misc;
 pub mod pixels;
 pub mod query;
 pub mod raster_pos;
+pub mod select;
 pub mod state;
 pub mod texture;
 pub mod transform;

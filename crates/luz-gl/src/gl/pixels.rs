@@ -113,8 +113,8 @@ pub extern "C" fn glReadBuffer(mode: u32) {
     crate::cmd(move |c| c.read_buffer(b));
 }
 
-/// glRenderMode: 0 for RENDER; SELECT and FEEDBACK are not implemented yet and record
-/// GL_INVALID_OPERATION (the context stays in RENDER mode).
+/// glRenderMode: the count of the mode left (luz::select); the hit records or feedback values
+/// go into the program's buffer as it returns (gl::select).
 #[no_mangle]
 pub extern "C" fn glRenderMode(mode: u32) -> i32 {
     crate::with_ctx(|c| {
@@ -126,7 +126,10 @@ pub extern "C" fn glRenderMode(mode: u32) -> i32 {
             return 0;
         };
         match c.engine.render_mode(m) {
-            Ok(v) => v,
+            Ok(v) => {
+                crate::gl::select::deliver(c);
+                v
+            }
             Err(e) => {
                 c.engine.record_error(e);
                 0

@@ -667,6 +667,7 @@ fn create_context(dpy: *mut Display, cfg: GlxFbConfig, render_type: i32, share: 
         }),
         osmesa_format: 0,
         owner: std::sync::atomic::AtomicU64::new(0),
+        select: Default::default(),
     };
     let p = Box::into_raw(Box::new(ctx));
     registry().contexts.push(p as usize);

@@ -8,11 +8,16 @@
 //! Invariants: facing is decided in window coordinates from the clipped polygon's signed area;
 //! points and lines always take the front colours; flat shading takes every colour of the
 //! primitive from its provoking vertex, chosen before clipping.
+//!
+//! In SELECT and FEEDBACK render modes ([`render_recorded`]) the primitives that survive
+//! clipping and culling go to [`crate::select`] with their window coordinates instead of being
+//! rasterized: filled polygons whole, polygons in LINE or POINT mode as their edges or vertices.
 
 use super::assembly::{assemble, Prim};
 use super::clip::{clip_line, clip_polygon, ClipPlanes, ClipVerts, PolyVertex};
 use super::shade::{push_planes, shade_fragment, vertex_colors, ColorSlots, ShadeSetup};
 use super::{DrawSetup, ProcessedVertices};
+use crate::select::{FeedbackVertex, SelectFeedback};
 use crate::state::raster::{FrontFace, PolygonMode, PrimitiveMode};
 use luz_core::{Face, Vec4};
 use luz_fragment::{FragmentBatch, FragmentPipeline, Framebuffer};
@@ -165,6 +170,23 @@ struct Raster<'s, 'a> {
     stipple_counter: u32,
     jobs: Vec<Job>,
     bins: Vec<Vec<u32>>,
+    /// SELECT or FEEDBACK: where primitives go instead of the framebuffer.
+    record: Option<&'s mut SelectFeedback>,
+    /// The line stipple counter was reset since the last segment (LINE_RESET_TOKEN).
+    stipple_reset: bool,
+}
+
+/// A processed vertex as selection and feedback see it.
+fn feedback_vertex(rs: &RenderSetup, w: &WinVertex, v: &[f32], slots: ColorSlots, flat: Option<(Vec4, Vec4)>) -> FeedbackVertex {
+    let color = match flat {
+        Some((primary, _)) => primary,
+        None => Vec4::new(v[slots.primary], v[slots.primary + 1], v[slots.primary + 2], v[slots.primary + 3]),
+    };
+    let tex = match rs.draw.layout.tex[0] {
+        Some(t) => Vec4::new(v[t], v[t + 1], v[t + 2], v[t + 3]),
+        None => Vec4::new(0.0, 0.0, 0.0, 1.0),
+    };
+    FeedbackVertex { win: [w.x, w.y, w.z, v[3]], color, tex }
 }
 
 impl Raster<'_, '_> {
@@ -266,6 +288,14 @@ impl Raster<'_, '_> {
     fn line(&mut self, a: &[f32], b: &[f32], slots: ColorSlots, flat: Option<(Vec4, Vec4)>, z_offset: f64) {
         let wa = self.to_window(a);
         let wb = self.to_window(b);
+        if self.record.is_some() {
+            let (fa, fb) = (feedback_vertex(self.rs, &wa, a, slots, flat), feedback_vertex(self.rs, &wb, b, slots, flat));
+            let reset = std::mem::take(&mut self.stipple_reset);
+            if let Some(rec) = self.record.as_deref_mut() {
+                rec.line(&fa, &fb, reset);
+            }
+            return;
+        }
         let Some(ls) = luz_raster::setup_line(&wa, &wb, self.rs.line_width) else { return };
         // Values along the segment are linear in t, the parameter of the pixel centre projected
         // onto the segment in window space: t(px, py) = ((p - a) · (b - a)) / |b - a|².
@@ -302,6 +332,13 @@ impl Raster<'_, '_> {
     fn point(&mut self, v: &[f32], slots: ColorSlots, z_offset: f64) {
         let rs = self.rs;
         let w = self.to_window(v);
+        if self.record.is_some() {
+            let fv = feedback_vertex(rs, &w, v, slots, None);
+            if let Some(rec) = self.record.as_deref_mut() {
+                rec.point(&fv);
+            }
+            return;
+        }
         let mut size = rs.point_size;
         if let Some(off) = rs.draw.layout.point_size {
             size *= v[off];
@@ -355,6 +392,14 @@ impl Raster<'_, '_> {
         let slots = ColorSlots::for_face(l, !front && rs.two_side);
         let flat = rs.flat.then(|| vertex_colors(&provoking_row, slots));
         let mode = if front { rs.mode_front } else { rs.mode_back };
+        if mode == PolygonMode::Fill && self.record.is_some() {
+            let fv: Vec<FeedbackVertex> =
+                poly.iter().zip(&win).map(|(p, w)| feedback_vertex(rs, w, verts.vertex(p.index), slots, flat)).collect();
+            if let Some(rec) = self.record.as_deref_mut() {
+                rec.polygon(&fv);
+            }
+            return;
+        }
         let offset_for = |o: Option<(f32, f64)>| -> f64 {
             let Some((factor, units)) = o else { return 0.0 };
             let slope = luz_raster::setup_triangle(&[win[0], win[1], win[2]]).map(|t| t.max_depth_slope()).unwrap_or(0.0);
@@ -372,6 +417,7 @@ impl Raster<'_, '_> {
             PolygonMode::Line => {
                 let z_offset = offset_for(rs.offset_line);
                 self.stipple_counter = 0;
+                self.stipple_reset = true;
                 for k in 0..n {
                     if poly[k].edge {
                         let (a, b) = (poly[k].index, poly[(k + 1) % n].index);
@@ -403,10 +449,20 @@ pub fn render(rs: &RenderSetup, fb: &mut Framebuffer, mode: PrimitiveMode, pv: &
     if rs.clip_rect.is_empty() {
         return;
     }
+    render_into(rs, fb, None, mode, pv, idx);
+}
+
+/// As [`render`] in SELECT or FEEDBACK mode: the primitives go to `rec` (the scissor box and
+/// the framebuffer's bounds do not apply) and no fragment is made.
+pub fn render_recorded(rs: &RenderSetup, fb: &mut Framebuffer, rec: &mut SelectFeedback, mode: PrimitiveMode, pv: &mut ProcessedVertices, idx: &[u32]) {
+    render_into(rs, fb, Some(rec), mode, pv, idx);
+}
+
+fn render_into(rs: &RenderSetup, fb: &mut Framebuffer, record: Option<&mut SelectFeedback>, mode: PrimitiveMode, pv: &mut ProcessedVertices, idx: &[u32]) {
     let l = &rs.draw.layout;
     let planes = ClipPlanes { user_offset: l.user_clip, user_count: l.user_clip_count };
     let front_slots = ColorSlots::for_face(l, false);
-    let mut r = Raster { rs, fb, arena: Vec::new(), stipple_counter: 0, jobs: Vec::new(), bins: Vec::new() };
+    let mut r = Raster { rs, fb, arena: Vec::new(), stipple_counter: 0, jobs: Vec::new(), bins: Vec::new(), record, stipple_reset: false };
     let edges = &pv.edge;
     let verts = &mut pv.verts;
     let mut poly = Vec::with_capacity(16);
@@ -422,6 +478,7 @@ pub fn render(rs: &RenderSetup, fb: &mut Framebuffer, mode: PrimitiveMode, pv: &
         Prim::Line { a, b, provoking, first_of_primitive } => {
             if first_of_primitive {
                 r.stipple_counter = 0;
+                r.stipple_reset = true;
             }
             let flat = rs.flat.then(|| vertex_colors(verts.vertex(provoking as usize), front_slots));
             if let Some((ca, cb)) = clip_line(verts, &planes, a as usize, b as usize) {

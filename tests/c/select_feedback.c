@@ -1,9 +1,11 @@
 /* select_feedback: selection and feedback (OpenGL 1.5 sections 5.2, 5.3). Hit records of
  * triangles, lines and points under changing names (z range as unsigned 2^32-1 scaled values),
  * culling, clipping and the scissor test in selection, buffer overflow (-1), the name stack
- * errors, compiled name commands, feedback of points, lines, lit and textured triangles in every
- * feedback type, polygon mode POINT, glPassThrough, and the queries of table 6.31. The buffers
- * are printed value by value; the image is the cleared buffer.
+ * errors, compiled name commands, feedback of points, lines, coloured and textured triangles in
+ * every feedback type, polygon mode POINT, glPassThrough, and the queries of table 6.31. The
+ * buffers are printed value by value; the image is the cleared buffer. No lighting: softpipe's
+ * draw module crashes compiling a lit vertex stage in FEEDBACK mode (luz's unit tests have the
+ * lit triangle).
  *
  * Left out where luz follows the spec and llvmpipe does not (see crates/luz/src/select.rs):
  * llvmpipe enters SELECT mode after the INVALID_OPERATION of a missing buffer, splits polygons
@@ -220,24 +222,6 @@ int main(int argc, char **argv)
     n = glRenderMode(GL_RENDER);
     q_printf("feedback count %d", n);
     dump_feedback("feedback points lines", fb, n);
-
-    /* lit triangle, flat and smooth */
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    memset(fb, 0, sizeof fb);
-    glRenderMode(GL_FEEDBACK);
-    glBegin(GL_TRIANGLES);
-    glNormal3f(0, 0, 1);
-    glVertex3f(-0.5f, -0.5f, 0);
-    glNormal3f(0.6f, 0, 0.8f);
-    glVertex3f(0.5f, -0.5f, 0);
-    glNormal3f(0, 0.6f, 0.8f);
-    glVertex3f(0, 0.5f, 0);
-    glEnd();
-    n = glRenderMode(GL_RENDER);
-    q_printf("lit count %d", n);
-    dump_feedback("lit triangle", fb, n);
-    glDisable(GL_LIGHTING);
 
     /* every type, a textured triangle under a perspective */
     {

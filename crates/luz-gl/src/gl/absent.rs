@@ -1,12 +1,6 @@
-//! The OpenGL 1.5 commands luz does not implement yet, and the few it implements with nothing to
-//! act on.
+//! The OpenGL 1.5 commands luz implements with nothing to act on, and the ones it leaves out.
 //!
-//! # Absent commands
-//!
-//! Each exists with the C signature of gl.h / glext.h so that programs link and
-//! OSMesaGetProcAddress finds it, validates nothing, records GL_INVALID_OPERATION and changes no
-//! state. None is compiled into a display list. They arrive with a later issue.
-//!
+//! # Left out
 //!
 //! The imaging subset (glColorTable, glConvolutionFilter, glHistogram, glMinmax and the rest of
 //! section 3.6.2) is optional and GL_ARB_imaging is not advertised, so those commands are not
@@ -28,20 +22,6 @@
 use luz_core::{gl, GlError};
 use luz_texture::{MAX_3D_TEXTURE_SIZE, MAX_TEXTURE_SIZE};
 use std::ffi::c_void;
-
-/// `absent!(glFoo(a: T, …))` or `absent!(glFoo(…) -> R = value)`: an entry point that records
-/// GL_INVALID_OPERATION and returns `value`.
-macro_rules! absent {
-    ($name:ident ( $($a:ident : $t:ty),* ) $(-> $r:ty = $v:expr)?) => {
-        #[no_mangle]
-        #[allow(unused_variables)]
-        pub extern "C" fn $name($($a: $t),*) $(-> $r)? {
-            crate::error(GlError::InvalidOperation);
-            $($v)?
-        }
-    };
-}
-
 
 // ---- multisample coverage (section 4.1.3) ----
 

@@ -42,6 +42,11 @@ const KNOWN: &[(&str, &[&str])] = &[
     ("GL_ARB_window_pos", &["glWindowPos2sARB", "glWindowPos2fvARB", "glWindowPos3dARB", "glWindowPos3ivARB"]),
     ("GL_MESA_window_pos", &["glWindowPos2iMESA", "glWindowPos3fvMESA", "glWindowPos4dMESA", "glWindowPos4svMESA"]),
     ("GL_ARB_occlusion_query", &["glGenQueriesARB", "glDeleteQueriesARB", "glIsQueryARB", "glBeginQueryARB", "glEndQueryARB", "glGetQueryivARB", "glGetQueryObjectivARB", "glGetQueryObjectuivARB"]),
+    ("GL_ARB_depth_texture", &[]),
+    ("GL_ARB_shadow", &[]),
+    ("GL_EXT_shadow_funcs", &[]),
+    ("GL_ARB_multisample", &["glSampleCoverageARB"]),
+    ("GL_ARB_texture_compression", &["glCompressedTexImage1DARB", "glCompressedTexImage2DARB", "glCompressedTexImage3DARB", "glCompressedTexSubImage1DARB", "glCompressedTexSubImage2DARB", "glCompressedTexSubImage3DARB", "glGetCompressedTexImageARB"]),
 ];
 
 fn advertised() -> Vec<String> {

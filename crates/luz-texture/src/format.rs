@@ -53,8 +53,8 @@ macro_rules! internal_formats {
             pub fn from_gl(e: u32) -> Option<InternalFormat> {
                 match e { $(x if x == $token => Some(InternalFormat::$name),)* _ => None }
             }
-            /// The value GL_TEXTURE_INTERNAL_FORMAT reports: what the program asked for.
-            pub fn to_gl(self) -> u32 {
+            /// The token of the format.
+            pub fn token(self) -> u32 {
                 match self { $(InternalFormat::$name => $token,)* }
             }
             /// The base internal format (table 3.16).
@@ -125,6 +125,24 @@ internal_formats! {
     DepthComponent32 = gl::DEPTH_COMPONENT32, DepthComponent, [0, 0, 0, 0];
 }
 
+impl InternalFormat {
+    /// The value GL_TEXTURE_INTERNAL_FORMAT reports: what the program asked for, except that a
+    /// generic compressed format is replaced by its base internal format, since luz has no
+    /// specific compressed format to choose (GL 1.5 section 3.8.1).
+    pub fn to_gl(self) -> u32 {
+        use InternalFormat::*;
+        match self {
+            CompressedAlpha => gl::ALPHA,
+            CompressedLuminance => gl::LUMINANCE,
+            CompressedLuminanceAlpha => gl::LUMINANCE_ALPHA,
+            CompressedIntensity => gl::INTENSITY,
+            CompressedRgb => gl::RGB,
+            CompressedRgba => gl::RGBA,
+            f => f.token(),
+        }
+    }
+}
+
 /// The component sizes glGetTexLevelParameter reports (GL_TEXTURE_RED_SIZE and its siblings).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ComponentSizes {
@@ -188,6 +206,8 @@ mod tests {
         assert_eq!(InternalFormat::from_gl(5), None);
         assert_eq!(InternalFormat::from_gl(gl::RGBA), Some(InternalFormat::Rgba));
         assert_eq!(InternalFormat::Luminance12Alpha4.to_gl(), gl::LUMINANCE12_ALPHA4);
+        assert_eq!(InternalFormat::CompressedRgba.to_gl(), gl::RGBA);
+        assert_eq!(InternalFormat::CompressedIntensity.to_gl(), gl::INTENSITY);
         assert_eq!(InternalFormat::Two.base_format(), BaseFormat::LuminanceAlpha);
         assert_eq!(InternalFormat::DepthComponent24.base_format(), BaseFormat::DepthComponent);
         assert_eq!(InternalFormat::from_gl(gl::COMPRESSED_INTENSITY), Some(InternalFormat::CompressedIntensity));

@@ -3,6 +3,7 @@
 pub mod absent;
 pub mod arrays;
 pub mod eval;
+pub mod ext_aliases;
 pub mod get;
 pub mod immediate;
 pub mod misc;

@@ -24,6 +24,11 @@
 //! stipple reset (each independent line, the first of a strip or loop, the first edge of a
 //! polygon in LINE mode) is a LINE_RESET_TOKEN, and polygons in LINE mode give LINE tokens.
 //!
+//! For the pixel rectangle commands and glRasterPos, [`Context::feedback_pixel_rect`] (BITMAP,
+//! DRAW_PIXEL, COPY_PIXEL tokens at a valid raster position) and [`Context::select_raster_pos`]
+//! (a valid raster position is a hit, as in Mesa) are for their code to call outside RENDER
+//! mode.
+//!
 //! Invariants: `select_out.len() <= select_size`, `feedback_out.len() <= feedback_size`; the
 //! counts go on past the sizes so that overflow is known.
 
@@ -152,7 +157,7 @@ pub fn record_depth(z: f32) -> u32 {
 }
 
 impl SelectFeedback {
-    /// Which primitives the draw path must hand over (`None` in RENDER mode).
+    /// Whether the draw path hands its primitives here instead of rasterizing them.
     pub(crate) fn recording(&self) -> bool {
         self.mode != gl::RENDER
     }
@@ -449,7 +454,8 @@ impl Context {
     /// Feedback of a pixel rectangle command (glBitmap: BITMAP_TOKEN, glDrawPixels:
     /// DRAW_PIXEL_TOKEN, glCopyPixels: COPY_PIXEL_TOKEN) at the current raster position, when
     /// it is valid; call it instead of drawing whenever the render mode is not RENDER (in
-    /// SELECT mode it does nothing: the raster position made the hit).
+    /// SELECT mode it does nothing: the raster position made the hit). glBitmap writes its
+    /// token before it moves the raster position (Mesa 22: the next command's vertex is moved).
     pub fn feedback_pixel_rect(&mut self, token: u32) {
         let rp = &self.state.raster_pos;
         if !rp.valid {
@@ -464,7 +470,8 @@ impl Context {
         self.select.pixel_rect(token, &v);
     }
 
-    /// glRasterPos in SELECT mode: a valid raster position is a hit at its window z (Mesa).
+    /// After glRasterPos/glWindowPos set the raster position: in SELECT mode a valid raster
+    /// position is a hit at its window z (Mesa 22; section 5.2 leaves it open).
     pub fn select_raster_pos(&mut self) {
         let rp = &self.state.raster_pos;
         if self.select.mode == gl::SELECT && rp.valid {
@@ -814,6 +821,36 @@ mod tests {
         assert_eq!(
             c.get_pointer(crate::get::PointerQuery::FeedbackBuffer),
             Ok(0)
+        );
+    }
+
+    #[test]
+    fn pixel_rect_tokens_and_raster_position_hits() {
+        let mut c = ctx();
+        c.state.raster_pos.window = [75.0, 50.0, 0.75];
+        c.state.raster_pos.clip_w = 2.0;
+        c.state.raster_pos.color = [1.0, 0.5, 0.0, 1.0];
+        c.state.raster_pos.tex_coords[0] = [0.25, 0.75, 0.0, 1.0];
+        c.select_buffer(8, 0).unwrap();
+        c.render_mode(RenderMode::Select).unwrap();
+        c.push_name(3).unwrap();
+        c.select_raster_pos();
+        c.feedback_pixel_rect(gl::BITMAP_TOKEN);
+        assert_eq!(c.render_mode(RenderMode::Render), Ok(1));
+        assert_eq!(select_values(&mut c), [1, 3 << 30, 3 << 30, 3]);
+        c.feedback_buffer(64, FeedbackType::D4ColorTexture, 0)
+            .unwrap();
+        c.render_mode(RenderMode::Feedback).unwrap();
+        c.select_raster_pos();
+        c.feedback_pixel_rect(gl::DRAW_PIXEL_TOKEN);
+        c.state.raster_pos.valid = false;
+        c.feedback_pixel_rect(gl::COPY_PIXEL_TOKEN);
+        assert_eq!(c.render_mode(RenderMode::Render), Ok(13));
+        let v = feedback_values(&mut c);
+        let t = gl::DRAW_PIXEL_TOKEN as f32;
+        assert_eq!(
+            v,
+            [t, 75.0, 50.0, 0.75, 2.0, 1.0, 0.5, 0.0, 1.0, 0.25, 0.75, 0.0, 1.0]
         );
     }
 }

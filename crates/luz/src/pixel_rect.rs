@@ -9,8 +9,9 @@
 //!
 //! Rules (spec, and Mesa 22 where the spec leaves room):
 //! - Nothing is drawn while the raster position is invalid (no error). glBitmap then does not
-//!   move the raster position either (Mesa returns before). Nothing is drawn outside RENDER
-//!   mode either (feedback tokens for these commands are not written yet).
+//!   move the raster position either (Mesa returns before). Outside RENDER mode nothing is
+//!   drawn: feedback gets DRAW_PIXEL_TOKEN, COPY_PIXEL_TOKEN or BITMAP_TOKEN with the raster
+//!   position (select.rs), selection nothing; the bitmap still moves the raster position.
 //! - glDrawPixels and glCopyPixels place the image at the raster position rounded to the nearest
 //!   integer, halves away from zero (Mesa's IROUND / lroundf, "to match SGI"); group (n, m) then
 //!   covers the pixels whose centres (x + 1/2, y + 1/2) satisfy
@@ -337,7 +338,12 @@ impl Context {
             ImageData::Stencil(_) if !has_stencil => return Err(GlError::InvalidOperation),
             _ => {}
         }
-        if !self.state.raster_pos.valid || img.width == 0 || img.height == 0 || !self.renders() {
+        if !self.renders() {
+            // Feedback writes a DRAW_PIXEL_TOKEN whatever the size (Mesa 22), selection nothing.
+            self.feedback_pixel_rect(luz_core::gl::DRAW_PIXEL_TOKEN);
+            return Ok(());
+        }
+        if !self.state.raster_pos.valid || img.width == 0 || img.height == 0 {
             return Ok(());
         }
         let t = &self.state.pixel_transfer;
@@ -394,7 +400,11 @@ impl Context {
             }
             _ => {}
         }
-        if !self.state.raster_pos.valid || width == 0 || height == 0 || !self.renders() {
+        if !self.state.raster_pos.valid || width == 0 || height == 0 {
+            return Ok(());
+        }
+        if !self.renders() {
+            self.feedback_pixel_rect(luz_core::gl::COPY_PIXEL_TOKEN);
             return Ok(());
         }
         if ty == CopyPixelsType::DepthStencil {
@@ -461,6 +471,10 @@ impl Context {
         let (width, height) = checked_size(w, h)?;
         if !self.state.raster_pos.valid {
             return Ok(());
+        }
+        if !self.renders() {
+            // The token carries the raster position before the move.
+            self.feedback_pixel_rect(luz_core::gl::BITMAP_TOKEN);
         }
         let drawn =
             bits.filter(|b| self.renders() && width > 0 && height > 0 && b.len() >= width * height);

@@ -112,6 +112,7 @@ impl Context {
         rp.color = color;
         rp.secondary_color = secondary_color;
         rp.tex_coords = tex_coords;
+        self.select_raster_pos();
         Ok(())
     }
 
@@ -141,6 +142,7 @@ impl Context {
         for (t, c) in rp.tex_coords.iter_mut().zip(cur.tex_coords.iter()) {
             *t = c.to_array();
         }
+        self.select_raster_pos();
         Ok(())
     }
 }
@@ -173,6 +175,28 @@ mod tests {
         let mut c = Context::new(config, None);
         c.bind_drawable(100, 80).unwrap();
         c
+    }
+
+    #[test]
+    fn a_valid_raster_position_is_a_selection_hit() {
+        use crate::pixels::RenderMode;
+        use crate::select::RenderOutput;
+        let mut c = ctx();
+        c.select_buffer(16, 1).unwrap();
+        c.render_mode(RenderMode::Select).unwrap();
+        c.init_names().unwrap();
+        c.push_name(7).unwrap();
+        // Outside the view volume: invalid, no hit.
+        c.raster_pos(Vec4::new(5.0, 0.0, 0.0, 1.0)).unwrap();
+        // Inside at z = 0 (window z 0.5), then a window position at z 0.25.
+        c.raster_pos(Vec4::new(0.0, 0.0, 0.0, 1.0)).unwrap();
+        c.window_pos(1.0, 1.0, 0.25).unwrap();
+        assert_eq!(c.render_mode(RenderMode::Render).unwrap(), 1);
+        let Some(RenderOutput::Select(v)) = c.take_render_output() else { panic!("no select output") };
+        assert_eq!(v[0], 1, "one name");
+        assert_eq!(v[1], crate::select::record_depth(0.25));
+        assert_eq!(v[2], crate::select::record_depth(0.5));
+        assert_eq!(v[3], 7);
     }
 
     fn close(got: &[f32], want: &[f32], what: &str) {

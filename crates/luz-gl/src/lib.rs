@@ -139,6 +139,21 @@ pub fn error(e: GlError) {
     })
 }
 
+/// As [`error`], for a command that display lists compile: while a list is compiled the error
+/// is compiled too and arises when the list runs (and now, in GL_COMPILE_AND_EXECUTE), as a
+/// compiled command's errors do (section 5.4; Mesa's list compiler stores such calls unchecked).
+/// Inside glBegin/glEnd it is GL_INVALID_OPERATION, as [`error`] says.
+pub fn compiled_error(e: GlError) {
+    with_ctx(|c| {
+        if c.engine.is_compiling() {
+            c.engine.submit(move |c| Err(if c.in_begin_end() { GlError::InvalidOperation } else { e }));
+        } else {
+            let e = if c.engine.in_begin_end() { GlError::InvalidOperation } else { e };
+            c.engine.record_error(e)
+        }
+    })
+}
+
 /// Records `e` as it is, for the commands allowed between glBegin and glEnd (section 2.6.3:
 /// vertex attributes, glMaterial, glArrayElement, glCallList(s), glEvalCoord/Point).
 #[inline]

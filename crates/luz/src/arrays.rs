@@ -786,6 +786,19 @@ impl Context {
         Ok(())
     }
 
+    /// The glBegin/glEnd check of an array draw: inside glBegin/glEnd (which happens while a
+    /// list is compiled in GL_COMPILE_AND_EXECUTE mode) the draw is GL_INVALID_OPERATION now and,
+    /// when a list is compiled, stays in it as a command that is GL_INVALID_OPERATION again
+    /// whenever the list runs there (section 2.6.3; Mesa compiles the call, piglit
+    /// gl-1.0-beginend-coverage).
+    pub fn outside_begin_end_or_compile(&mut self) -> GlResult {
+        let r = self.outside_begin_end();
+        if r.is_err() {
+            self.compile_empty_draw();
+        }
+        r
+    }
+
     /// A draw that has nothing to draw still stands in a display list for a command that is
     /// illegal between glBegin and glEnd (section 2.6.3): calling the list there records
     /// GL_INVALID_OPERATION, as in Mesa (piglit gl-1.0-dlist-beginend).

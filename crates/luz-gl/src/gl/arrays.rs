@@ -185,7 +185,7 @@ fn index_type_of(ty: u32) -> GlResult<IndexType> {
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: u32, first: i32, count: i32) {
     crate::run(move |c| {
-        c.outside_begin_end()?;
+        c.outside_begin_end_or_compile()?;
         if count < 0 {
             return Err(GlError::InvalidValue);
         }
@@ -199,7 +199,7 @@ alias!(glDrawArraysEXT = glDrawArrays(mode: u32, first: i32, count: i32));
 pub extern "C" fn glDrawElements(mode: u32, count: i32, ty: u32, indices: *const c_void) {
     let addr = indices as usize;
     crate::run(move |c| {
-        c.outside_begin_end()?;
+        c.outside_begin_end_or_compile()?;
         if count < 0 {
             return Err(GlError::InvalidValue);
         }
@@ -219,7 +219,7 @@ pub extern "C" fn glDrawRangeElements(
 ) {
     let addr = indices as usize;
     crate::run(move |c| {
-        c.outside_begin_end()?;
+        c.outside_begin_end_or_compile()?;
         if end < start || count < 0 {
             return Err(GlError::InvalidValue);
         }
@@ -254,7 +254,7 @@ pub unsafe extern "C" fn glMultiDrawArrays(
     primcount: i32,
 ) {
     crate::run(|c: &mut Context| {
-        c.outside_begin_end()?;
+        c.outside_begin_end_or_compile()?;
         let n = multi_len(primcount, &[first.is_null(), count.is_null()])?;
         let m = mode_of(mode)?;
         // SAFETY: both arrays hold `primcount` values (the command's contract); neither is NULL.
@@ -278,7 +278,7 @@ pub unsafe extern "C" fn glMultiDrawElements(
     primcount: i32,
 ) {
     crate::run(|c: &mut Context| {
-        c.outside_begin_end()?;
+        c.outside_begin_end_or_compile()?;
         let n = multi_len(primcount, &[count.is_null(), indices.is_null()])?;
         let m = mode_of(mode)?;
         let t = index_type_of(ty)?;

@@ -507,12 +507,17 @@ pub extern "C" fn glGetTexImage(
 /// vector parameter is InvalidEnum.
 fn tex_parameter(target: u32, pname: u32, vals: [f32; 4], vector: bool) {
     let Some(t) = TextureTarget::from_gl(target) else {
-        return crate::error(GlError::InvalidEnum);
+        return crate::compiled_error(GlError::InvalidEnum);
     };
     let Some(p) = TexParam::from_gl(pname) else {
-        return crate::error(GlError::InvalidEnum);
+        return crate::compiled_error(GlError::InvalidEnum);
     };
-    if !vector && p.count() != 1 {
+    // A scalar call of a vector parameter is InvalidEnum (section 3.8.4). While a list is
+    // compiled, Mesa stores every glTexParameter as its vector form, so a scalar call of
+    // TEXTURE_BORDER_COLOR compiles as (param, 0, 0, 0) with no error, then or when the list
+    // runs; piglit gl-1.0-beginend-coverage relies on it, and luz does the same.
+    let compiling = crate::with_ctx(|c| c.engine.is_compiling());
+    if !vector && p.count() != 1 && !compiling {
         return crate::error(GlError::InvalidEnum);
     }
     crate::cmd(move |c| c.tex_parameter(t, p, &vals[..p.count()]));
@@ -546,24 +551,24 @@ pub extern "C" fn glTexParameteri(target: u32, pname: u32, param: i32) {
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameterfv(target: u32, pname: u32, params: *const f32) {
     let Some(p) = TexParam::from_gl(pname) else {
-        return crate::error(GlError::InvalidEnum);
+        return crate::compiled_error(GlError::InvalidEnum);
     };
     // SAFETY: glTexParameterfv reads as many values as pname takes.
     match unsafe { read4(params, p.count(), false) } {
         Some(v) => tex_parameter(target, pname, v, true),
-        None => crate::error(GlError::InvalidValue),
+        None => crate::compiled_error(GlError::InvalidValue),
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameteriv(target: u32, pname: u32, params: *const i32) {
     let Some(p) = TexParam::from_gl(pname) else {
-        return crate::error(GlError::InvalidEnum);
+        return crate::compiled_error(GlError::InvalidEnum);
     };
     // SAFETY: as glTexParameterfv.
     match unsafe { read4(params, p.count(), p == TexParam::BorderColor) } {
         Some(v) => tex_parameter(target, pname, v, true),
-        None => crate::error(GlError::InvalidValue),
+        None => crate::compiled_error(GlError::InvalidValue),
     }
 }
 

@@ -30,6 +30,27 @@ pub struct ContextConfig {
     pub double_buffered: bool,
 }
 
+impl ContextConfig {
+    /// Single-buffered RGBA8 with a 24-bit depth and an 8-bit stencil buffer, no accumulation
+    /// buffer: what most OSMesa programs ask for.
+    pub const RGBA8_DEPTH24_STENCIL8: ContextConfig = ContextConfig {
+        color: ColorFormat::Rgba8,
+        depth_bits: 24,
+        stencil_bits: 8,
+        accum_bits: 0,
+        double_buffered: false,
+    };
+}
+
+/// A context of [`ContextConfig::RGBA8_DEPTH24_STENCIL8`] bound to a `width` x `height`
+/// framebuffer, for the engine's unit tests.
+#[cfg(test)]
+pub(crate) fn test_context(width: u32, height: u32) -> Context {
+    let mut c = Context::new(ContextConfig::RGBA8_DEPTH24_STENCIL8, None);
+    c.bind_drawable(width, height).expect("a small framebuffer");
+    c
+}
+
 /// The primitive between glBegin and glEnd.
 pub(crate) struct Immediate {
     pub mode: PrimitiveMode,

@@ -705,21 +705,10 @@ fn flush(pipe: &FragmentPipeline, fb: &mut Framebuffer, batch: &mut FragmentBatc
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{ColorFormat, ContextConfig};
+
 
     fn ctx(w: u32, h: u32) -> Context {
-        let mut c = Context::new(
-            ContextConfig {
-                color: ColorFormat::Rgba8,
-                depth_bits: 24,
-                stencil_bits: 8,
-                accum_bits: 0,
-                double_buffered: false,
-            },
-            None,
-        );
-        c.bind_drawable(w, h).unwrap();
-        c
+        crate::context::test_context(w, h)
     }
 
     fn pixel(c: &Context, x: i32, y: i32) -> [u32; 4] {

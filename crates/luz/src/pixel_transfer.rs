@@ -110,20 +110,11 @@ pub(crate) fn pixel_state_value(s: &crate::state::State, pname: u32) -> Option<G
 
 #[cfg(test)]
 mod tests {
-    use crate::{ColorFormat, Context, ContextConfig, GlError};
+    use crate::{Context, ContextConfig, GlError};
     use luz_pixel::{PixelMap, PixelTransferParam};
 
     fn ctx() -> Context {
-        Context::new(
-            ContextConfig {
-                color: ColorFormat::Rgba8,
-                depth_bits: 24,
-                stencil_bits: 8,
-                accum_bits: 0,
-                double_buffered: false,
-            },
-            None,
-        )
+        Context::new(ContextConfig::RGBA8_DEPTH24_STENCIL8, None)
     }
 
     #[test]

@@ -224,18 +224,7 @@ mod tests {
     use crate::{ColorFormat, ContextConfig};
 
     fn ctx() -> Context {
-        let mut c = Context::new(
-            ContextConfig {
-                color: ColorFormat::Rgba8,
-                depth_bits: 24,
-                stencil_bits: 8,
-                accum_bits: 0,
-                double_buffered: false,
-            },
-            None,
-        );
-        c.bind_drawable(16, 16).unwrap();
-        c
+        crate::context::test_context(16, 16)
     }
 
     #[test]

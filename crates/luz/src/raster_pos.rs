@@ -165,16 +165,11 @@ fn slot4(row: &[f32], at: usize) -> [f32; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::context::ContextConfig;
     use crate::enable::Cap;
     use luz_core::{gl, GlError, Mat4, Vec3};
-    use luz_fragment::ColorFormat;
 
     fn ctx() -> Context {
-        let config = ContextConfig { color: ColorFormat::Rgba8, depth_bits: 24, stencil_bits: 8, accum_bits: 0, double_buffered: false };
-        let mut c = Context::new(config, None);
-        c.bind_drawable(100, 80).unwrap();
-        c
+        crate::context::test_context(100, 80)
     }
 
     #[test]

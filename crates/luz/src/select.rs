@@ -497,25 +497,14 @@ impl Context {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::context::ContextConfig;
     use crate::enable::Cap;
     use crate::list::ListMode;
     use crate::state::raster::{PolygonMode, PrimitiveMode, ShadeModel};
     use luz_core::Face;
-    use luz_fragment::ColorFormat;
 
     /// A 100 x 100 context with the identity transforms: window x = 50 (x + 1), z = (z + 1) / 2.
     fn ctx() -> Context {
-        let config = ContextConfig {
-            color: ColorFormat::Rgba8,
-            depth_bits: 24,
-            stencil_bits: 8,
-            accum_bits: 0,
-            double_buffered: false,
-        };
-        let mut c = Context::new(config, None);
-        c.bind_drawable(100, 100).unwrap();
-        c
+        crate::context::test_context(100, 100)
     }
 
     fn draw(c: &mut Context, mode: PrimitiveMode, verts: &[[f32; 3]]) {

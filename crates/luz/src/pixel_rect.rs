@@ -706,7 +706,6 @@ fn flush(pipe: &FragmentPipeline, fb: &mut Framebuffer, batch: &mut FragmentBatc
 mod tests {
     use super::*;
 
-
     fn ctx(w: u32, h: u32) -> Context {
         crate::context::test_context(w, h)
     }

@@ -251,8 +251,8 @@ fn valid_order(order: i32) -> bool {
 
 /// How many vertices a glEvalMesh over i1..=i2 (and j1..=j2) makes, refused when absurd.
 fn mesh_size(i1: i32, i2: i32, j1: i32, j2: i32) -> GlResult<()> {
-    let n = (i2 as i64 - i1 as i64 + 1).max(0) * (j2 as i64 - j1 as i64 + 1).max(0);
-    if 2 * n > MAX_MESH_VERTICES {
+    let n = (i2 as i64 - i1 as i64 + 1).max(0).saturating_mul((j2 as i64 - j1 as i64 + 1).max(0));
+    if n.saturating_mul(2) > MAX_MESH_VERTICES {
         return Err(GlError::OutOfMemory);
     }
     Ok(())
@@ -773,5 +773,8 @@ mod tests {
         assert!(mesh_size(0, 10, 0, 10).is_ok());
         assert!(mesh_size(10, 0, 0, 10).is_ok());
         assert_eq!(mesh_size(i32::MIN, i32::MAX, 0, 0), Err(GlError::OutOfMemory));
+        // 2^31 x 2^31 points: the count must not wrap around.
+        assert_eq!(mesh_size(0, i32::MAX, 0, i32::MAX), Err(GlError::OutOfMemory));
+        assert_eq!(mesh_size(i32::MIN, i32::MAX, i32::MIN, i32::MAX), Err(GlError::OutOfMemory));
     }
 }

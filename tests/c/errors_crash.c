@@ -392,6 +392,51 @@ int main(int argc, char **argv)
     L("PixelZoom NaN", ANY, glPixelZoom(nan, inf));
     L("MapGrid1f NaN", ANY, glMapGrid1f(4, nan, inf));
 
+    /* the pixel, evaluator, selection, feedback and query commands (luz only: several of these
+     * read far beyond the caller's arrays or allocate without bound in Mesa) */
+    {
+        static GLubyte px[256];
+        static GLfloat fv[256];
+        static GLuint names[4];
+        /* the unpack state the calls above left (a row length from +inf) would make these small
+         * images promise gigabytes of client memory */
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        L("DrawPixels INT_MAX", GL_OUT_OF_MEMORY, glDrawPixels(INT_MAX, INT_MAX, GL_RGBA, GL_UNSIGNED_BYTE, px));
+        L("DrawPixels NULL", V, glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+        L("CopyPixels INT_MAX", GL_OUT_OF_MEMORY, glCopyPixels(-100000, -100000, INT_MAX, INT_MAX, GL_COLOR));
+        L("Bitmap INT_MAX", GL_OUT_OF_MEMORY, glBitmap(INT_MAX, INT_MAX, 0, 0, 1, 1, px));
+        L("RasterPos NaN", NONE, glRasterPos4f(nan, inf, -inf, 0));
+        L("WindowPos huge", NONE, glWindowPos3f(1e38f, -1e38f, nan));
+        L("Bitmap NaN", NONE, glBitmap(8, 8, nan, inf, nan, -inf, px));
+        L("PixelZoom huge", NONE, glPixelZoom(1e30f, -1e30f));
+        L("DrawPixels zoomed", NONE, glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px));
+        L("PixelZoom 1", NONE, glPixelZoom(1, 1));
+        L("PixelMapfv INT_MAX", V, glPixelMapfv(GL_PIXEL_MAP_I_TO_R, INT_MAX, fv));
+        L("PixelMapfv NULL", V, glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 4, NULL));
+        L("PixelTransferf shift huge", NONE, glPixelTransferf(GL_INDEX_SHIFT, 1e30f));
+        L("DrawPixels index", NONE, glDrawPixels(4, 4, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, px));
+        L("PixelTransferf shift 0", NONE, glPixelTransferf(GL_INDEX_SHIFT, 0));
+        L("Map1f INT_MAX", V, glMap1f(GL_MAP1_VERTEX_3, 0, 1, INT_MAX, INT_MAX, fv));
+        L("Map1f NULL", V, glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, NULL));
+        L("Map2f", NONE, glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, fv));
+        L("Enable MAP2", NONE, glEnable(GL_MAP2_VERTEX_3));
+        L("MapGrid2f INT_MAX", NONE, glMapGrid2f(INT_MAX, 0, 1, INT_MAX, 0, 1));
+        L("EvalMesh2 2^31 squared", GL_OUT_OF_MEMORY, glEvalMesh2(GL_FILL, 0, INT_MAX, 0, INT_MAX));
+        L("EvalMesh2 INT_MIN..MAX", GL_OUT_OF_MEMORY, glEvalMesh2(GL_LINE, INT_MIN, INT_MAX, INT_MIN, INT_MAX));
+        L("Disable MAP2", NONE, glDisable(GL_MAP2_VERTEX_3));
+        L("SelectBuffer NULL", V, glSelectBuffer(4, NULL));
+        L("SelectBuffer INT_MAX", NONE, glSelectBuffer(INT_MAX, names));
+        L("FeedbackBuffer NULL", V, glFeedbackBuffer(4, GL_3D, NULL));
+        L("FeedbackBuffer 8", NONE, glFeedbackBuffer(8, GL_3D, fv));
+        L("RenderMode FEEDBACK", NONE, glRenderMode(GL_FEEDBACK));
+        L("feedback overflow", NONE, draw_things());
+        L("RenderMode RENDER", NONE, glRenderMode(GL_RENDER));
+        L("GenQueries INT_MAX", GL_OUT_OF_MEMORY, glGenQueries(INT_MAX, names));
+        L("GenQueries NULL", V, glGenQueries(2, NULL));
+        L("GetQueryObjectuiv NULL", ANY, glGetQueryObjectuiv(1, GL_QUERY_RESULT, NULL));
+    }
+
     /* the picture: cleared (NaN pictures are not specified) */
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);

@@ -3,7 +3,8 @@
  * luz only: Mesa crashes on a bogus GLXContext).
  * Checks: version and strings; the first config of a waffle-style request; rendering into an
  * unmapped window, a mapped double-buffered window (shown at glXSwapBuffers), a single-buffered
- * window (shown at glFlush), a resized window, a GLX pixmap and a pbuffer; errors through the X
+ * window (shown at glFlush), a resized window, the swap of a window the context is not bound to,
+ * front-buffer drawing in a double-buffered window, a GLX pixmap and a pbuffer; errors through the X
  * error handler: BadMatch (other visual), GLXBadDrawable (destroyed window), GLXBadContext. */
 #include <GL/gl.h>
 #include <GL/glx.h>
@@ -156,6 +157,33 @@ int main(int argc, char **argv)
     glXQueryDrawable(dpy, win, GLX_WIDTH, &w);
     glXQueryDrawable(dpy, win, GLX_HEIGHT, &h);
     printf("resized: %ux%u corner %06lx\n", w, h, pixel_at(dpy, win, 79, 59));
+
+    /* glXSwapBuffers of a window the current context is not bound to shows that window's back
+     * buffer (GLX 1.4 section 3.3.10). luz only (--errors): Mesa's direct context sends that
+     * swap to the X server, whose GLX does not know the window (BadMatch under Xvfb). */
+    if (errors) {
+        Window win2 = make_window(dpy, vi, 24, 24);
+        XMoveWindow(dpy, win2, 300, 300); /* clear of the first window, which XGetImage must see */
+        map_and_wait(dpy, win2);
+        glXMakeCurrent(dpy, win2, ctx);
+        glClearColor(1, 1, 1, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glFinish();
+        glXMakeCurrent(dpy, win, ctx);
+        glXSwapBuffers(dpy, win2);
+        XSync(dpy, False);
+        printf("swap of another window: %06lx\n", pixel_at(dpy, win2, 12, 12));
+        XUnmapWindow(dpy, win2);
+    }
+
+    /* Drawing into the front buffer of a double-buffered window shows at glFlush. */
+    glDrawBuffer(GL_FRONT);
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFlush();
+    XSync(dpy, False);
+    printf("front buffer flush: %06lx\n", pixel_at(dpy, win, 5, 5));
+    glDrawBuffer(GL_BACK);
 
     /* Single-buffered: glFlush shows the front buffer. */
     GLXContext sctx = glXCreateNewContext(dpy, sgl, GLX_RGBA_TYPE, NULL, True);

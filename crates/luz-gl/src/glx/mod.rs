@@ -121,6 +121,8 @@ struct Registry {
 struct DrawableBuffers {
     dpy: usize,
     drawable: Xid,
+    /// The config of the context that made them (its visual layout is the image format).
+    glx_config: &'static Config,
     /// The buffers they were made with (a context of other buffers gets buffers of its own).
     config: ContextConfig,
     fb: luz::SharedFramebuffer,
@@ -542,6 +544,7 @@ fn drop_shm(x: &Xlib, dpy: *mut Display, m: &mut Option<ShmImage>) {
 fn drawable_buffers(
     dpy: *mut Display,
     drawable: Xid,
+    glx_config: &'static Config,
     config: ContextConfig,
     width: u32,
     height: u32,
@@ -571,7 +574,7 @@ fn drawable_buffers(
         config.double_buffered,
     )?);
     if existing.is_none() {
-        r.buffers.push(DrawableBuffers { dpy: dpy as usize, drawable, config, fb: fresh.clone() });
+        r.buffers.push(DrawableBuffers { dpy: dpy as usize, drawable, glx_config, config, fb: fresh.clone() });
     }
     Ok(fresh)
 }
@@ -585,6 +588,49 @@ fn same_buffers(a: ContextConfig, b: ContextConfig) -> bool {
 /// until they are bound elsewhere).
 fn forget_buffers(dpy: *mut Display, drawable: Xid) {
     registry().buffers.retain(|b| !(b.dpy == dpy as usize && b.drawable == drawable));
+}
+
+/// glXSwapBuffers of a drawable that is not the calling thread's current one (GLX 1.4 section
+/// 3.3.10 allows it; no implicit glFlush then): if contexts drew into it, its back buffer is
+/// shown with XPutImage and becomes the front, as for the bound drawable. A drawable no context
+/// drew into has nothing to show.
+fn swap_unbound(x: &Xlib, dpy: *mut Display, drawable: Xid, target: Xid) {
+    let found = registry()
+        .buffers
+        .iter()
+        .find(|b| b.dpy == dpy as usize && b.drawable == drawable)
+        .map(|b| (b.fb.clone(), b.glx_config));
+    let Some((shared, cfg)) = found else { return };
+    if target == 0 || !cfg.double_buffered {
+        return;
+    }
+    let mut fb = shared.lock();
+    fb.select_color(ColorBufferId::Back);
+    fb.copy_back_to_front();
+    let (w, h) = (fb.width, fb.height);
+    if w == 0 || h == 0 {
+        return;
+    }
+    let user = if cfg.red_mask == 0xff0000 { luz_fragment::UserFormat::Bgra8 } else { luz_fragment::UserFormat::Rgba8 };
+    let mut pixels = vec![0u8; w as usize * h as usize * 4];
+    if luz_fragment::export(&fb, user, w as usize, false, &mut pixels).is_err() {
+        return;
+    }
+    drop(fb);
+    let mut img = image(cfg, w, h, pixels.as_mut_ptr().cast());
+    // SAFETY: a GC made here for the drawable and freed here; `img` describes `pixels`
+    // (w x h 32-bit pixels) and is never destroyed with XDestroyImage (Rust owns the data).
+    unsafe {
+        let gc = (x.create_gc)(dpy, target, 0, std::ptr::null_mut());
+        if gc.is_null() {
+            return;
+        }
+        if (x.init_image)(&mut img) != 0 {
+            (x.put_image)(dpy, target, gc, &mut img, 0, 0, 0, 0, w, h);
+        }
+        (x.free_gc)(dpy, gc);
+        (x.flush)(dpy);
+    }
 }
 
 /// Releases this thread's current context: an implicit glFlush (GLX 1.4 section 3.3.7), then
@@ -1081,7 +1127,7 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
         release_current();
     }
     // The context draws into the drawable's buffers, shared with every context bound to it.
-    match drawable_buffers(dpy, draw, c.engine.config(), r.width.max(1), r.height.max(1)) {
+    match drawable_buffers(dpy, draw, cfg, c.engine.config(), r.width.max(1), r.height.max(1)) {
         Ok(fb) => c.engine.bind_framebuffer(fb),
         Err(_) => {
             x_error(x, dpy, info, xlib::BAD_ALLOC, minor, draw);
@@ -1439,8 +1485,9 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: Xid) {
                 return;
             }
         }
-        if resolve(x, dpy, drawable).is_none() {
-            glx_error(x, dpy, info, GLX_BAD_DRAWABLE_ERR, X_SWAP_BUFFERS, drawable);
+        match resolve(x, dpy, drawable) {
+            None => glx_error(x, dpy, info, GLX_BAD_DRAWABLE_ERR, X_SWAP_BUFFERS, drawable),
+            Some(r) => swap_unbound(x, dpy, drawable, r.target),
         }
     })
 }

@@ -4,7 +4,8 @@
  * Checks: version and strings; the first config of a waffle-style request; rendering into an
  * unmapped window, a mapped double-buffered window (shown at glXSwapBuffers), a single-buffered
  * window (shown at glFlush), a resized window, the swap of a window the context is not bound to,
- * front-buffer drawing in a double-buffered window, a GLX pixmap and a pbuffer; errors through the X
+ * front-buffer drawing in a double-buffered window, a separate read drawable, a GLX pixmap and a
+ * pbuffer; errors through the X
  * error handler: BadMatch (other visual), GLXBadDrawable (destroyed window), GLXBadContext. */
 #include <GL/gl.h>
 #include <GL/glx.h>
@@ -184,6 +185,20 @@ int main(int argc, char **argv)
     XSync(dpy, False);
     printf("front buffer flush: %06lx\n", pixel_at(dpy, win, 5, 5));
     glDrawBuffer(GL_BACK);
+
+    /* glXMakeContextCurrent with a read drawable of its own: glReadPixels reads its buffers. */
+    Window win3 = make_window(dpy, vi, 16, 16);
+    XMoveWindow(dpy, win3, 400, 100);
+    map_and_wait(dpy, win3);
+    glXMakeCurrent(dpy, win3, ctx);
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("make context current draw+read: %d\n", glXMakeContextCurrent(dpy, win, win3, ctx));
+    printf("current read drawable: %d\n", glXGetCurrentReadDrawable() == win3);
+    report_read("read drawable", 8, 8);
+    glXMakeCurrent(dpy, win, ctx);
+    XUnmapWindow(dpy, win3);
 
     /* Single-buffered: glFlush shows the front buffer. */
     GLXContext sctx = glXCreateNewContext(dpy, sgl, GLX_RGBA_TYPE, NULL, True);

@@ -68,6 +68,10 @@ pub struct Context {
     /// with the other contexts current on that drawable. Commands lock it for their run
     /// (crate::framebuffer).
     pub(crate) fb: Option<SharedFramebuffer>,
+    /// The read drawable's buffers when they are not the draw drawable's (glXMakeContextCurrent
+    /// with two drawables, GLX 1.4 section 3.3.7): glReadPixels, glCopyPixels and glCopyTexImage
+    /// read there.
+    pub(crate) read_fb: Option<SharedFramebuffer>,
     error: Option<GlError>,
     pub(crate) immediate: Option<Immediate>,
     pub(crate) list: Option<ListBuilder>,
@@ -95,6 +99,7 @@ impl Context {
             shared: share.map(|c| c.shared.clone()).unwrap_or_default(),
             config,
             fb: None,
+            read_fb: None,
             error: None,
             immediate: None,
             list: None,
@@ -174,6 +179,11 @@ impl Context {
         }
     }
 
+    /// Makes `fb` the buffers pixels are read from (None: the draw buffers, the usual case).
+    pub fn bind_read_framebuffer(&mut self, fb: Option<SharedFramebuffer>) {
+        self.read_fb = fb.filter(|r| !self.fb.as_ref().is_some_and(|d| d.same(r)));
+    }
+
     /// The bound framebuffer's handle (a GLX drawable keeps it for the next context).
     pub fn shared_framebuffer(&self) -> Option<&SharedFramebuffer> {
         self.fb.as_ref()
@@ -196,7 +206,10 @@ impl Context {
     /// The framebuffer with the buffer READ_BUFFER names selected (what glReadPixels reads:
     /// OSMesa and GLX copy out the image through it).
     pub fn framebuffer_for_read(&self) -> Option<FramebufferGuard<'_>> {
-        let mut g = self.framebuffer()?;
+        let mut g = match &self.read_fb {
+            Some(r) => r.lock(),
+            None => self.framebuffer()?,
+        };
         crate::framebuffer::select_read(&mut g, self.state.read_buffer);
         Some(g)
     }

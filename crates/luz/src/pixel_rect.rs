@@ -431,7 +431,7 @@ impl Context {
         h: i32,
         ty: CopyPixelsType,
     ) -> Option<(f64, f64, usize, usize, Transferred)> {
-        let (fb_w, fb_h) = self.framebuffer().map(|fb| (fb.width, fb.height))?;
+        let (fb_w, fb_h) = self.framebuffer_for_read().map(|fb| (fb.width, fb.height))?;
         let (x0, x1) = ((x as i64).max(0), (x as i64 + w as i64).min(fb_w as i64));
         let (y0, y1) = ((y as i64).max(0), (y as i64 + h as i64).min(fb_h as i64));
         if x1 <= x0 || y1 <= y0 {
@@ -643,7 +643,7 @@ impl Context {
     /// The values of `src` (inside the framebuffer), row by row from the bottom: colours of the
     /// buffer READ_BUFFER names, depths in [0, 1], or stencil values.
     fn read_source(&self, src: Rect, ty: CopyPixelsType) -> Transferred {
-        let Some(shared) = self.fb.clone() else {
+        let Some(shared) = self.read_fb.clone().or_else(|| self.fb.clone()) else {
             return Transferred::Color(Vec::new());
         };
         let mut guard = shared.lock();

@@ -1107,6 +1107,7 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
     let Surface::Glx(s) = &c.surface else { return 0 };
     let cfg = s.config;
     let mut bound = None;
+    let mut read_size = (0, 0);
     for d in [draw, read] {
         let Some(r) = resolve(x, dpy, d) else {
             glx_error(x, dpy, info, GLX_BAD_DRAWABLE_ERR, minor, d);
@@ -1117,6 +1118,9 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
         if !compatible(cfg, depth, class, masks) || !same_screen {
             x_error(x, dpy, info, xlib::BAD_MATCH, minor, d);
             return 0;
+        }
+        if d == read {
+            read_size = (r.width.max(1), r.height.max(1));
         }
         if d == draw {
             bound = Some(r);
@@ -1134,6 +1138,19 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
             return 0;
         }
     }
+    // A read drawable of its own (glXMakeContextCurrent): pixels are read from its buffers.
+    let read_fb = if read == draw {
+        None
+    } else {
+        match drawable_buffers(dpy, read, cfg, c.engine.config(), read_size.0, read_size.1) {
+            Ok(fb) => Some(fb),
+            Err(_) => {
+                x_error(x, dpy, info, xlib::BAD_ALLOC, minor, read);
+                return 0;
+            }
+        }
+    };
+    c.engine.bind_read_framebuffer(read_fb);
     let Surface::Glx(s) = &mut c.surface else { return 0 };
     s.dpy = dpy;
     s.draw = draw;

@@ -489,19 +489,7 @@ impl Context {
             let clip = self.draw_rect();
             let (fx, cols) = zoom_map(bx, 1.0, width, clip.x0, clip.x1);
             let (fy, rows) = zoom_map(by, 1.0, height, clip.y0, clip.y1);
-            self.with_draw_framebuffer(|fb, pipe| {
-                let mut batch = FragmentBatch::new();
-                for (j, row) in rows.iter().enumerate() {
-                    let Some(m) = row else { continue };
-                    for (i, col) in cols.iter().enumerate() {
-                        let Some(n) = col else { continue };
-                        if bits[m * width + n] {
-                            push(pipe, fb, &mut batch, fx + i as i32, fy + j as i32, z, color);
-                        }
-                    }
-                }
-                flush(pipe, fb, &mut batch);
-            });
+            self.draw_groups(fx, fy, &rows, &cols, |m, n| bits[m * width + n].then_some((z, color)));
         }
         let p = &mut self.state.raster_pos.window;
         p[0] += xmove;
@@ -533,47 +521,11 @@ impl Context {
                     }
                 }
                 let z = rp.window[2];
-                self.with_draw_framebuffer(|fb, pipe| {
-                    let mut batch = FragmentBatch::new();
-                    for (j, row) in rows.iter().enumerate() {
-                        let Some(m) = row else { continue };
-                        for (i, col) in cols.iter().enumerate() {
-                            let Some(n) = col else { continue };
-                            push(
-                                pipe,
-                                fb,
-                                &mut batch,
-                                fx + i as i32,
-                                fy + j as i32,
-                                z,
-                                v[m * w + n],
-                            );
-                        }
-                    }
-                    flush(pipe, fb, &mut batch);
-                });
+                self.draw_groups(fx, fy, &rows, &cols, |m, n| Some((z, v[m * w + n])));
             }
             Transferred::Depth(v) => {
                 let color = rp.color.map(clamp01);
-                self.with_draw_framebuffer(|fb, pipe| {
-                    let mut batch = FragmentBatch::new();
-                    for (j, row) in rows.iter().enumerate() {
-                        let Some(m) = row else { continue };
-                        for (i, col) in cols.iter().enumerate() {
-                            let Some(n) = col else { continue };
-                            push(
-                                pipe,
-                                fb,
-                                &mut batch,
-                                fx + i as i32,
-                                fy + j as i32,
-                                clamp01(v[m * w + n]),
-                                color,
-                            );
-                        }
-                    }
-                    flush(pipe, fb, &mut batch);
-                });
+                self.draw_groups(fx, fy, &rows, &cols, |m, n| Some((clamp01(v[m * w + n]), color)));
             }
             Transferred::Stencil(v) => {
                 let write_mask = self.state.ops.stencil.write_mask as u8;
@@ -611,6 +563,32 @@ impl Context {
         self.framebuffer()
             .map(|fb| (fb.depth.is_some(), fb.stencil.is_some()))
             .unwrap_or((false, false))
+    }
+
+    /// Sends one fragment per covered window pixel through the per-fragment operations: pixel
+    /// (fx + i, fy + j) belongs to image row `rows[j]` and column `cols[i]` (see [`zoom_map`]), and
+    /// `fragment(row, column)` gives its depth and colour, or None for no fragment (a 0 bit).
+    fn draw_groups(
+        &self,
+        fx: i32,
+        fy: i32,
+        rows: &[Option<usize>],
+        cols: &[Option<usize>],
+        fragment: impl Fn(usize, usize) -> Option<(f32, [f32; 4])>,
+    ) {
+        self.with_draw_framebuffer(|fb, pipe| {
+            let mut batch = FragmentBatch::new();
+            for (j, row) in rows.iter().enumerate() {
+                let Some(m) = *row else { continue };
+                for (i, col) in cols.iter().enumerate() {
+                    let Some(n) = *col else { continue };
+                    if let Some((z, color)) = fragment(m, n) {
+                        push(pipe, fb, &mut batch, fx + i as i32, fy + j as i32, z, color);
+                    }
+                }
+            }
+            flush(pipe, fb, &mut batch);
+        });
     }
 
     /// Runs `op` with the framebuffer locked, once per colour buffer DRAW_BUFFER names, with the

@@ -383,7 +383,7 @@ fn show(c: &mut GlContext, which: ColorBufferId) {
     }
     let dpy = s.dpy;
     let cfg = s.config;
-    let user = if cfg.red_mask == 0xff0000 { luz_fragment::UserFormat::Bgra8 } else { luz_fragment::UserFormat::Rgba8 };
+    let user = user_format(cfg);
     if s.gc.is_null() || s.gc_target != s.target {
         // SAFETY: a GC made for the drawable (so of its depth), freed when replaced or at destroy.
         unsafe {
@@ -437,16 +437,32 @@ fn show(c: &mut GlContext, which: ColorBufferId) {
             return;
         }
     }
-    s.pixels.resize(len, 0);
-    if luz_fragment::export(fb, user, w as usize, false, &mut s.pixels).is_err() {
+    put_image(x, dpy, s.target, s.gc, cfg, fb, &mut s.pixels);
+}
+
+/// The image format of `cfg`'s visual (its red mask says where red goes).
+fn user_format(cfg: &Config) -> luz_fragment::UserFormat {
+    if cfg.red_mask == 0xff0000 {
+        luz_fragment::UserFormat::Bgra8
+    } else {
+        luz_fragment::UserFormat::Rgba8
+    }
+}
+
+/// Puts the selected colour buffer of `fb` on X drawable `target` with XPutImage, through
+/// `pixels` (resized to the image).
+fn put_image(x: &Xlib, dpy: *mut Display, target: Xid, gc: Gc, cfg: &Config, fb: &luz_fragment::Framebuffer, pixels: &mut Vec<u8>) {
+    let (w, h) = (fb.width, fb.height);
+    pixels.resize(w as usize * h as usize * 4, 0);
+    if luz_fragment::export(fb, user_format(cfg), w as usize, false, pixels).is_err() {
         return;
     }
-    let mut img = image(cfg, w, h, s.pixels.as_mut_ptr().cast());
-    // SAFETY: `img` describes `s.pixels` (w x h 32-bit pixels, rows of 4w bytes); XInitImage
+    let mut img = image(cfg, w, h, pixels.as_mut_ptr().cast());
+    // SAFETY: `img` describes `pixels` (w x h 32-bit pixels, rows of 4w bytes); XInitImage
     // fills in its functions; it is never destroyed with XDestroyImage (Rust owns the data).
     unsafe {
         if (x.init_image)(&mut img) != 0 {
-            (x.put_image)(dpy, s.target, s.gc, &mut img, 0, 0, 0, 0, w, h);
+            (x.put_image)(dpy, target, gc, &mut img, 0, 0, 0, 0, w, h);
             (x.flush)(dpy);
         }
     }
@@ -607,30 +623,17 @@ fn swap_unbound(x: &Xlib, dpy: *mut Display, drawable: Xid, target: Xid) {
     let mut fb = shared.lock();
     fb.select_color(ColorBufferId::Back);
     fb.copy_back_to_front();
-    let (w, h) = (fb.width, fb.height);
-    if w == 0 || h == 0 {
+    if fb.width == 0 || fb.height == 0 {
         return;
     }
-    let user = if cfg.red_mask == 0xff0000 { luz_fragment::UserFormat::Bgra8 } else { luz_fragment::UserFormat::Rgba8 };
-    let mut pixels = vec![0u8; w as usize * h as usize * 4];
-    if luz_fragment::export(&fb, user, w as usize, false, &mut pixels).is_err() {
+    // SAFETY: a GC for the drawable (so of its depth), freed below.
+    let gc = unsafe { (x.create_gc)(dpy, target, 0, std::ptr::null_mut()) };
+    if gc.is_null() {
         return;
     }
-    drop(fb);
-    let mut img = image(cfg, w, h, pixels.as_mut_ptr().cast());
-    // SAFETY: a GC made here for the drawable and freed here; `img` describes `pixels`
-    // (w x h 32-bit pixels) and is never destroyed with XDestroyImage (Rust owns the data).
-    unsafe {
-        let gc = (x.create_gc)(dpy, target, 0, std::ptr::null_mut());
-        if gc.is_null() {
-            return;
-        }
-        if (x.init_image)(&mut img) != 0 {
-            (x.put_image)(dpy, target, gc, &mut img, 0, 0, 0, 0, w, h);
-        }
-        (x.free_gc)(dpy, gc);
-        (x.flush)(dpy);
-    }
+    put_image(x, dpy, target, gc, cfg, &fb, &mut Vec::new());
+    // SAFETY: the GC made above.
+    unsafe { (x.free_gc)(dpy, gc) };
 }
 
 /// Releases this thread's current context: an implicit glFlush (GLX 1.4 section 3.3.7), then

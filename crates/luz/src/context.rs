@@ -198,11 +198,6 @@ impl Context {
         self.fb.as_ref().map(|f| f.lock())
     }
 
-    /// As [`Context::framebuffer`], for writing (the lock gives mutable access either way).
-    pub fn framebuffer_mut(&mut self) -> Option<FramebufferGuard<'_>> {
-        self.framebuffer()
-    }
-
     /// The framebuffer with the buffer READ_BUFFER names selected (what glReadPixels reads:
     /// OSMesa and GLX copy out the image through it).
     pub fn framebuffer_for_read(&self) -> Option<FramebufferGuard<'_>> {

@@ -783,7 +783,7 @@ mod tests {
         let mut c = Context::new(config, None);
         c.bind_drawable(3, 2).unwrap();
         {
-            let mut fb = c.framebuffer_mut().unwrap();
+            let mut fb = c.framebuffer().unwrap();
             if fb.color.format == ColorFormat::Rgba8 {
                 for y in 0..2u8 {
                     for x in 0..3u8 {
@@ -1057,7 +1057,7 @@ mod tests {
         );
         c.bind_drawable(1, 1).unwrap();
         // R = 31, G = 0, B = 16.
-        c.framebuffer_mut().unwrap().set_raw(0, [31, 0, 16, 0]);
+        c.framebuffer().unwrap().set_raw(0, [31, 0, 16, 0]);
         let d = read(&c, 0, 0, 1, 1, F::Rgba, T::UnsignedByte, 4);
         assert_eq!(d, [255, 0, 132, 255]); // 16 / 31 * 255 = 131.6
         let d = read(&c, 0, 0, 1, 1, F::Rgba, T::UnsignedInt, 16);
@@ -1117,9 +1117,9 @@ mod tests {
 
     #[test]
     fn the_direct_path_agrees_with_the_general_one() {
-        let mut c = ctx(full());
+        let c = ctx(full());
         {
-            let mut fb = c.framebuffer_mut().unwrap();
+            let mut fb = c.framebuffer().unwrap();
             fb.resize(16, 16).unwrap();
             for (i, b) in fb.color.data.iter_mut().enumerate() {
                 *b = (i % 256) as u8;
@@ -1249,7 +1249,7 @@ mod tests {
             );
             c.bind_drawable(1, 1).unwrap();
             let raw = [2.0f32, -0.5, 0.25, 1.0].map(f32::to_bits);
-            c.framebuffer_mut().unwrap().set_raw(0, raw);
+            c.framebuffer().unwrap().set_raw(0, raw);
             c
         };
         let d = read(&c, 0, 0, 1, 1, F::Rgba, T::Float, 16);

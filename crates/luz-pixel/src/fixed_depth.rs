@@ -159,11 +159,11 @@ pub fn unpack_depth_fixed(
     out: &mut Vec<u32>,
 ) -> GlResult {
     let layout = layout_for(store, format, ty, w, h, d, depth_bits, data.len())?;
+    layout.reserve_values(out)?;
     out.clear();
     if layout.pixel_count() == 0 {
         return Ok(());
     }
-    out.reserve(layout.pixel_count());
     let size = ty.size();
     for z in 0..layout.depth {
         for y in 0..layout.height {

@@ -38,6 +38,12 @@ pub struct ImageLayout {
     pub depth: usize,
 }
 
+/// The most pixels one unpacked image may have: 2^28, as many as the largest framebuffer
+/// (16384 x 16384) holds. The unpack functions refuse a larger image with `OutOfMemory` before
+/// they allocate: a 1-bit BITMAP image expands 32-fold into indices and a byte image 16-fold into
+/// RGBA floats, so the client's bytes alone do not bound the allocation.
+pub const MAX_UNPACK_PIXELS: usize = 1 << 28;
+
 fn to_usize(v: i32) -> GlResult<usize> {
     usize::try_from(v).map_err(|_| GlError::InvalidValue)
 }
@@ -142,6 +148,18 @@ impl ImageLayout {
         self.width
             .saturating_mul(self.height)
             .saturating_mul(self.depth)
+    }
+
+    /// Makes room in `out` for one value per pixel without changing its contents: `OutOfMemory`
+    /// for more than [`MAX_UNPACK_PIXELS`] pixels or when the memory cannot be had (a failed
+    /// fallible reservation, where `Vec::reserve` would abort the process).
+    pub(crate) fn reserve_values<T>(&self, out: &mut Vec<T>) -> GlResult {
+        let n = self.pixel_count();
+        if n > MAX_UNPACK_PIXELS {
+            return Err(GlError::OutOfMemory);
+        }
+        out.try_reserve(n.saturating_sub(out.len()))
+            .map_err(|_| GlError::OutOfMemory)
     }
 
     /// Byte offset of the first byte of row `y` of image `z`.

@@ -42,7 +42,7 @@ mod tests;
 
 pub use fixed_depth::{pack_depth_fixed, unpack_depth_fixed};
 pub use format::{bytes_per_group, check_format_type, PixelFormat, PixelType};
-pub use layout::{image_extent, ImageLayout};
+pub use layout::{image_extent, ImageLayout, MAX_UNPACK_PIXELS};
 pub use pack::{pack_depth, pack_index, pack_rgba, pack_rgba_with, pack_stencil, PackLuminance};
 pub use store::{Direction, PixelStore, PixelStoreParam, PixelStoreState};
 pub use transfer::{

@@ -18,7 +18,9 @@
 //!
 //! Errors: the pair's legality by [`crate::check_format_type`]; a format of the wrong kind for the
 //! function (colour, depth, index) or `data` shorter than the image is `InvalidOperation`;
-//! sizes as in [`ImageLayout::new`]. On error `out` is left unchanged.
+//! sizes as in [`ImageLayout::new`]; more than [`crate::MAX_UNPACK_PIXELS`] pixels, or memory for
+//! them that cannot be had, is `OutOfMemory` (the reservation is fallible). On error `out` is
+//! left unchanged.
 
 use crate::convert::{read_component, read_index, read_unit, unorm_to_float};
 use crate::format::{PixelFormat, PixelType, Slot};
@@ -75,11 +77,11 @@ pub fn unpack_rgba(
         return Err(GlError::InvalidOperation);
     }
     let layout = layout_for(store, format, ty, w, h, d, data)?;
+    layout.reserve_values(out)?;
     out.clear();
     if layout.pixel_count() == 0 {
         return Ok(());
     }
-    out.reserve(layout.pixel_count());
     for z in 0..layout.depth {
         for y in 0..layout.height {
             let row = &data[layout.row_start(y, z)..];
@@ -196,11 +198,11 @@ pub fn unpack_depth_unclamped(
         return Err(GlError::InvalidOperation);
     }
     let layout = layout_for(store, format, ty, w, h, d, data)?;
+    layout.reserve_values(out)?;
     out.clear();
     if layout.pixel_count() == 0 {
         return Ok(());
     }
-    out.reserve(layout.pixel_count());
     let size = ty.size();
     for z in 0..layout.depth {
         for y in 0..layout.height {
@@ -233,11 +235,11 @@ pub fn unpack_index(
         return Err(GlError::InvalidOperation);
     }
     let layout = layout_for(store, format, ty, w, h, d, data)?;
+    layout.reserve_values(out)?;
     out.clear();
     if layout.pixel_count() == 0 {
         return Ok(());
     }
-    out.reserve(layout.pixel_count());
     let size = ty.size();
     for z in 0..layout.depth {
         for y in 0..layout.height {

@@ -283,6 +283,28 @@ fn errors_change_nothing() {
 }
 
 #[test]
+fn images_over_max_unpack_pixels_are_out_of_memory_before_allocating() {
+    // A BITMAP image of 2^15 x (2^13 + 1) pixels is 32 MiB of client bytes but would be 1 GiB
+    // of indices: one row past MAX_UNPACK_PIXELS, refused before any reservation.
+    let s = PixelStore::default();
+    let (w, h) = (1 << 15, (1 << 13) + 1);
+    assert!(w as usize * h as usize > MAX_UNPACK_PIXELS);
+    let n = image_extent(&s, ColorIndex, Bitmap, w, h, 1).unwrap();
+    let data = vec![0u8; n];
+    let mut idx = vec![7u32];
+    assert_eq!(
+        unpack_index(&s, ColorIndex, Bitmap, w, h, 1, &data, &mut idx),
+        Err(GlError::OutOfMemory)
+    );
+    assert_eq!(
+        unpack_stencil(&s, StencilIndex, Bitmap, w, h, 1, &data, &mut idx),
+        Err(GlError::OutOfMemory)
+    );
+    assert_eq!(idx, vec![7], "nothing changed");
+    assert!(idx.capacity() < 1 << 20, "nothing reserved");
+}
+
+#[test]
 fn empty_images_are_fine_with_no_data() {
     let s = PixelStore {
         skip_rows: 1000,

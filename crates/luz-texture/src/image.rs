@@ -195,7 +195,9 @@ impl TexImage {
         })())
     }
 
-    /// An image of the given shape with every texel zero (the caller has validated the shape).
+    /// An image of the given shape with every texel zero (the caller has validated the shape
+    /// against the target's limits). More than [`MAX_IMAGE_TEXELS`] texels, or a product of the
+    /// sizes that overflows, is GL_OUT_OF_MEMORY and allocates nothing.
     pub fn blank(
         internal_format: InternalFormat,
         dims: u8,
@@ -204,7 +206,11 @@ impl TexImage {
         depth: usize,
         border: usize,
     ) -> GlResult<TexImage> {
-        let count = width * height * depth;
+        let count = width
+            .checked_mul(height)
+            .and_then(|n| n.checked_mul(depth))
+            .filter(|&n| n <= MAX_IMAGE_TEXELS)
+            .ok_or(GlError::OutOfMemory)?;
         let depth_bits = internal_format.depth_bits();
         let b = internal_format.storage_bits();
         let (texels, scale) = if internal_format.base_format() == BaseFormat::DepthComponent {
@@ -390,6 +396,16 @@ mod tests {
 
     fn one(ifmt: InternalFormat, rgba: [f32; 4]) -> [f32; 4] {
         TexImage::from_rgba(TextureTarget::Texture2D, ifmt, 1, 1, 1, 0, &[rgba]).unwrap().to_rgba()[0]
+    }
+
+    #[test]
+    fn blank_refuses_overflowing_and_oversized_shapes() {
+        let f = InternalFormat::Rgba;
+        assert_eq!(TexImage::blank(f, 3, usize::MAX, 2, 2, 0).err(), Some(GlError::OutOfMemory));
+        assert_eq!(TexImage::blank(f, 3, 1 << 40, 1 << 40, 1 << 40, 0).err(), Some(GlError::OutOfMemory));
+        assert_eq!(TexImage::blank(f, 2, MAX_IMAGE_TEXELS + 1, 1, 1, 0).err(), Some(GlError::OutOfMemory));
+        let img = TexImage::blank(f, 2, 4, 2, 1, 0).unwrap();
+        assert_eq!(img.to_rgba().len(), 8);
     }
 
     #[test]

@@ -18,8 +18,9 @@ pub unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]>
 /// command needs, so it is refused rather than allocated.
 pub const MAX_READ_VALUES: usize = 1 << 24;
 
-/// Reads `n` values from a C pointer into a Vec; `None` for NULL or more than
-/// [`MAX_READ_VALUES`] values.
+/// Reads `n` values from a C pointer into a Vec; `None` for NULL, more than
+/// [`MAX_READ_VALUES`] values, or memory for them that cannot be had (the reservation is
+/// fallible: an infallible one would abort the process).
 ///
 /// # Safety
 /// A non-null `p` must point to n readable values of T.
@@ -27,8 +28,11 @@ pub unsafe fn read_vec<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
     if p.is_null() || n > MAX_READ_VALUES {
         return None;
     }
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).ok()?;
     // SAFETY: as for read_array.
-    Some((0..n).map(|i| unsafe { p.add(i).read_unaligned() }).collect())
+    v.extend((0..n).map(|i| unsafe { p.add(i).read_unaligned() }));
+    Some(v)
 }
 
 /// Writes values to a C pointer; nothing for NULL.
@@ -149,5 +153,19 @@ mod tests {
         assert_eq!(color_to_int(1.0), i32::MAX);
         assert_eq!(color_to_int(-1.0), i32::MIN);
         assert_eq!(float_to_int(2.5), 3);
+    }
+
+    #[test]
+    fn read_vec_refuses_null_and_absurd_counts_before_reading() {
+        let vals = [1u32, 2, 3];
+        // SAFETY: `vals` holds 3 values; the other calls read nothing (NULL, or a count over
+        // MAX_READ_VALUES that is refused before any read or allocation).
+        unsafe {
+            assert_eq!(read_vec(vals.as_ptr(), 3), Some(vec![1, 2, 3]));
+            assert_eq!(read_vec(vals.as_ptr(), 0), Some(vec![]));
+            assert_eq!(read_vec(std::ptr::null::<u32>(), 3), None);
+            assert_eq!(read_vec(vals.as_ptr(), MAX_READ_VALUES + 1), None);
+            assert_eq!(read_vec(vals.as_ptr(), usize::MAX), None);
+        }
     }
 }

@@ -327,24 +327,27 @@ impl TexImage {
 
     /// The whole image as glGetTexImage sees it with format RGBA (table 6.1): luminance and
     /// intensity come back in R with G = B = 0, missing colour components are 0, missing alpha 1.
-    /// Depth images give (D, 0, 0, 1).
-    pub fn to_rgba(&self) -> Vec<[f32; 4]> {
+    /// Depth images give (D, 0, 0, 1). The vector (16 bytes a texel, up to 512 MiB for an image
+    /// of [`MAX_IMAGE_TEXELS`]) is reserved fallibly: GL_OUT_OF_MEMORY when it cannot be had.
+    pub fn to_rgba(&self) -> GlResult<Vec<[f32; 4]>> {
         let base = self.base_format();
+        // The texel vector holds exactly this many entries, so the product does not overflow.
         let count = self.width * self.height * self.depth;
-        (0..count)
-            .map(|i| {
-                let [r, g, b, a] = self.raw(i);
-                match base {
-                    BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
-                    BaseFormat::Luminance | BaseFormat::Intensity | BaseFormat::DepthComponent => {
-                        [r, 0.0, 0.0, 1.0]
-                    }
-                    BaseFormat::LuminanceAlpha => [r, 0.0, 0.0, a],
-                    BaseFormat::Rgb => [r, g, b, 1.0],
-                    BaseFormat::Rgba => [r, g, b, a],
+        let mut out = Vec::new();
+        out.try_reserve_exact(count).map_err(|_| GlError::OutOfMemory)?;
+        out.extend((0..count).map(|i| {
+            let [r, g, b, a] = self.raw(i);
+            match base {
+                BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
+                BaseFormat::Luminance | BaseFormat::Intensity | BaseFormat::DepthComponent => {
+                    [r, 0.0, 0.0, 1.0]
                 }
-            })
-            .collect()
+                BaseFormat::LuminanceAlpha => [r, 0.0, 0.0, a],
+                BaseFormat::Rgb => [r, g, b, 1.0],
+                BaseFormat::Rgba => [r, g, b, a],
+            }
+        }));
+        Ok(out)
     }
 
     /// Replace a region (glTexSubImage, section 3.8.2). Offsets are GL's: relative to the first
@@ -395,7 +398,7 @@ mod tests {
     use super::*;
 
     fn one(ifmt: InternalFormat, rgba: [f32; 4]) -> [f32; 4] {
-        TexImage::from_rgba(TextureTarget::Texture2D, ifmt, 1, 1, 1, 0, &[rgba]).unwrap().to_rgba()[0]
+        TexImage::from_rgba(TextureTarget::Texture2D, ifmt, 1, 1, 1, 0, &[rgba]).unwrap().to_rgba().unwrap()[0]
     }
 
     #[test]
@@ -405,7 +408,7 @@ mod tests {
         assert_eq!(TexImage::blank(f, 3, 1 << 40, 1 << 40, 1 << 40, 0).err(), Some(GlError::OutOfMemory));
         assert_eq!(TexImage::blank(f, 2, MAX_IMAGE_TEXELS + 1, 1, 1, 0).err(), Some(GlError::OutOfMemory));
         let img = TexImage::blank(f, 2, 4, 2, 1, 0).unwrap();
-        assert_eq!(img.to_rgba().len(), 8);
+        assert_eq!(img.to_rgba().unwrap().len(), 8);
     }
 
     #[test]
@@ -458,9 +461,9 @@ mod tests {
     fn depth_images() {
         let t2 = TextureTarget::Texture2D;
         let img = TexImage::from_depth(t2, InternalFormat::DepthComponent24, 2, 1, 1, 0, &[0.5, 1.0]).unwrap();
-        assert_eq!(img.to_rgba(), vec![[unorm(8388608, 24), 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0]]);
+        assert_eq!(img.to_rgba().unwrap(), vec![[unorm(8388608, 24), 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0]]);
         let d32 = TexImage::from_depth(t2, InternalFormat::DepthComponent32, 1, 1, 1, 0, &[0.25]).unwrap();
-        assert_eq!(d32.to_rgba()[0][0], 0.25);
+        assert_eq!(d32.to_rgba().unwrap()[0][0], 0.25);
         assert_eq!(
             TexImage::from_depth(t2, InternalFormat::Rgba, 1, 1, 1, 0, &[0.5]),
             Err(GlError::InvalidOperation)
@@ -496,9 +499,9 @@ mod tests {
         assert_eq!(img.sub_image(2, 0, 0, 2, 1, 1, &[[1.0; 4]; 2]), Err(GlError::InvalidValue));
         assert_eq!(img.sub_image(0, 0, 1, 1, 1, 1, &[[1.0; 4]]), Err(GlError::InvalidValue));
         assert_eq!(img.sub_image(0, 0, 0, 2, 1, 1, &[[1.0; 4]]), Err(GlError::InvalidValue));
-        assert_eq!(img.to_rgba(), vec![[0.0, 0.0, 0.0, 1.0]; 16]);
+        assert_eq!(img.to_rgba().unwrap(), vec![[0.0, 0.0, 0.0, 1.0]; 16]);
         img.sub_image(-1, 1, 0, 2, 1, 1, &[[1.0; 4], [0.2; 4]]).unwrap();
-        let out = img.to_rgba();
+        let out = img.to_rgba().unwrap();
         // Full-array row 2, columns 0 and 1.
         assert_eq!(out[8][0], 1.0);
         assert_eq!(out[9][0], unorm(51, 8));

@@ -546,14 +546,14 @@ mod tests {
         let i = TexImage::from_rgba(TextureTarget::Texture2D, InternalFormat::Luminance, 4, 2, 1, 0, &data).unwrap();
         t.set_image(None, 0, i).unwrap();
         assert!(t.is_complete());
-        let stored: Vec<f32> = t.image(0, 0).unwrap().to_rgba().iter().map(|p| p[0]).collect();
+        let stored: Vec<f32> = t.image(0, 0).unwrap().to_rgba().unwrap().iter().map(|p| p[0]).collect();
         let avg = |a: usize, b: usize, c: usize, d: usize| {
             let v = (stored[a] + stored[b] + stored[c] + stored[d]) * 0.25;
             unorm((v * 255.0).round_ties_even() as u32, 8)
         };
         let l1 = t.image(0, 1).unwrap();
         assert_eq!((l1.width, l1.height), (2, 1));
-        let got: Vec<f32> = l1.to_rgba().iter().map(|p| p[0]).collect();
+        let got: Vec<f32> = l1.to_rgba().unwrap().iter().map(|p| p[0]).collect();
         assert_eq!(got, vec![avg(0, 1, 4, 5), avg(2, 3, 6, 7)]);
         // 0 + 51 + 255 + 51 = 357 / 4 = 89.25 -> 89.
         assert_eq!(got[0], unorm(89, 8));
@@ -567,14 +567,14 @@ mod tests {
         let i = TexImage::from_rgba(TextureTarget::Texture1D, InternalFormat::Alpha16, 3, 1, 1, 0, &data).unwrap();
         u.set_image(None, 0, i).unwrap();
         u.generate_mipmaps(None, 0).unwrap();
-        assert_eq!(u.image(0, 1).unwrap().to_rgba()[0][3], unorm(26214, 16));
+        assert_eq!(u.image(0, 1).unwrap().to_rgba().unwrap()[0][3], unorm(26214, 16));
         // Border texels are filtered along the edge: 1.0 | 0 0.2 0.4 0.6 | 0.8.
         let mut b = Texture::new(TextureTarget::Texture1D);
         let data: Vec<[f32; 4]> = [1.0, 0.0, 0.2, 0.4, 0.6, 0.8].iter().map(|&v| [v, 0.0, 0.0, 1.0]).collect();
         let i = TexImage::from_rgba(TextureTarget::Texture1D, InternalFormat::Luminance16, 6, 1, 1, 1, &data).unwrap();
         b.set_image(None, 0, i).unwrap();
         b.generate_mipmaps(None, 0).unwrap();
-        let lum = |level: usize| -> Vec<f32> { b.image(0, level).unwrap().to_rgba().iter().map(|p| p[0]).collect() };
+        let lum = |level: usize| -> Vec<f32> { b.image(0, level).unwrap().to_rgba().unwrap().iter().map(|p| p[0]).collect() };
         let close = |got: Vec<f32>, want: &[f32]| {
             assert_eq!(got.len(), want.len());
             assert!(got.iter().zip(want).all(|(g, w)| (g - w).abs() < 1e-4), "{got:?} vs {want:?}");

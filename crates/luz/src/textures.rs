@@ -962,7 +962,7 @@ impl Context {
         };
         let Some(out) = out else { return Ok(()) };
         let (w, h, d) = (img.width as i32, img.height as i32, img.depth as i32);
-        let rgba = img.to_rgba();
+        let rgba = img.to_rgba()?;
         if format == PixelFormat::DepthComponent {
             let depths: Vec<f32> = rgba.iter().map(|p| p[0]).collect();
             luz_pixel::pack_depth(&store, format, ty, w, h, d, &depths, out)

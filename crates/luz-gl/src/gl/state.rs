@@ -2,7 +2,7 @@
 //! state (OpenGL 1.5 sections 2.14, 3.3-3.5, 3.10, 4.1-4.2, 5.6). All are compiled into
 //! display lists, except glEnableClientState and friends, which are client state.
 
-use crate::convert::{read_array, read_vec, Component};
+use crate::convert::{read_vec, Component};
 use luz::enable::{client_array_from_gl, Cap};
 use luz::state::raster::{FrontFace, PolygonMode, ShadeModel};
 use luz_core::{gl, CompareFunc, Face, GlError, Vec4};
@@ -490,16 +490,32 @@ pub extern "C" fn glHint(target: u32, mode: u32) {
     crate::cmd(move |c| c.hint(target, mode));
 }
 
+/// glPolygonStipple: the pattern is unpacked now, as a 32 x 32 COLOR_INDEX / BITMAP image under
+/// the unpack state (section 3.5.2 via 3.6.4: row length, skips, alignment and LSB_FIRST all
+/// apply), and a display list keeps the unpacked pattern. Exactly the bytes that image spans are
+/// read, which may be fewer than 128 (a row length below 32). NULL is GL_INVALID_VALUE.
 #[no_mangle]
 pub unsafe extern "C" fn glPolygonStipple(mask: *const u8) {
-    // SAFETY: the pattern is 32 rows of 4 bytes under the default unpack state, which is what
-    // luz reads here (a non-default unpack alignment does not change rows of 4 bytes).
-    let Some(bytes) = (unsafe { read_array::<u8, 128>(mask) }) else { return crate::error(GlError::InvalidValue) };
-    let lsb_first = crate::with_ctx(|c| c.engine.state.pixel_store.unpack.lsb_first);
-    let rows: [u32; 32] = core::array::from_fn(|r| {
-        let b = &bytes[r * 4..r * 4 + 4];
-        let fix = |x: u8| if lsb_first { x.reverse_bits() } else { x };
-        u32::from_be_bytes([fix(b[0]), fix(b[1]), fix(b[2]), fix(b[3])])
-    });
-    crate::cmd(move |c| c.polygon_stipple(rows));
+    crate::with_ctx(|c| {
+        let n = match c.engine.bitmap_extent(32, 32) {
+            Ok(n) => n,
+            Err(e) => return c.engine.record_error(e),
+        };
+        if mask.is_null() {
+            return c.engine.record_error(GlError::InvalidValue);
+        }
+        // SAFETY: `mask` is not null, and the program passes the whole pattern, which under the
+        // unpack state spans exactly `n` bytes (a 32 x 32 bitmap, n > 0). Only read.
+        let data = unsafe { std::slice::from_raw_parts(mask, n) };
+        let bits = match c.engine.unpack_bitmap(32, 32, data) {
+            Ok(b) => b,
+            Err(e) => return c.engine.record_error(e),
+        };
+        // Row r in memory order; pixel x of a row is bit 31 - x, as glGetPolygonStipple reads.
+        let mut rows = [0u32; 32];
+        for (row, px) in rows.iter_mut().zip(bits.chunks_exact(32)) {
+            *row = px.iter().enumerate().fold(0, |acc, (x, &on)| acc | (on as u32) << (31 - x));
+        }
+        c.engine.submit(move |c| c.polygon_stipple(rows));
+    })
 }

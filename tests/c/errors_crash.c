@@ -11,9 +11,12 @@
  * a crash is a failure of the run. The picture is cleared at the end: NaN pictures are not
  * specified.
  */
+#define _DEFAULT_SOURCE 1 /* MAP_ANONYMOUS under -std=c99 */
 #include "common.h"
 #include <limits.h>
 #include <stdint.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #define ANY -1
 static int on_luz, unexpected, luz_only_run;
@@ -391,6 +394,23 @@ int main(int argc, char **argv)
     T("SampleCoverage NaN", glSampleCoverage(nan, GL_FALSE));
     L("PixelZoom NaN", ANY, glPixelZoom(nan, inf));
     L("MapGrid1f NaN", ANY, glMapGrid1f(4, nan, inf));
+    {
+        /* glPolygonStipple reads the 32 x 32 bitmap the unpack state describes: with a row
+         * length of 8 and alignment 1 that is 31 + 4 = 35 bytes, here the last 35 bytes before
+         * a page the process may not read (a read of 128 bytes would fault) */
+        long page = sysconf(_SC_PAGESIZE);
+        unsigned char *two = mmap(NULL, 2 * (size_t)page, PROT_READ | PROT_WRITE,
+                                  MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (two == MAP_FAILED || mprotect(two + page, (size_t)page, PROT_NONE) != 0)
+            tc_die("mmap of a guarded page failed");
+        memset(two + page - 35, 0x5a, 35);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 8);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        T("PolygonStipple of 35 bytes before a guard page", glPolygonStipple(two + page - 35));
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        munmap(two, 2 * (size_t)page);
+    }
 
     /* the pixel, evaluator, selection, feedback and query commands (luz only: several of these
      * read far beyond the caller's arrays or allocate without bound in Mesa) */

@@ -34,6 +34,18 @@ impl GlError {
             GlError::OutOfMemory => gl::OUT_OF_MEMORY,
         }
     }
+
+    /// The error's token name, as the specification writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            GlError::InvalidEnum => "GL_INVALID_ENUM",
+            GlError::InvalidValue => "GL_INVALID_VALUE",
+            GlError::InvalidOperation => "GL_INVALID_OPERATION",
+            GlError::StackOverflow => "GL_STACK_OVERFLOW",
+            GlError::StackUnderflow => "GL_STACK_UNDERFLOW",
+            GlError::OutOfMemory => "GL_OUT_OF_MEMORY",
+        }
+    }
 }
 
 /// The result of an engine command: nothing, or the error that left the state unchanged.

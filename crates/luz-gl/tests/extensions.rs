@@ -46,6 +46,7 @@ const KNOWN: &[(&str, &[&str])] = &[
     ("GL_ARB_shadow", &[]),
     ("GL_EXT_shadow_funcs", &[]),
     ("GL_ARB_multisample", &["glSampleCoverageARB"]),
+    ("GL_KHR_debug", &["glDebugMessageControl", "glDebugMessageInsert", "glDebugMessageCallback", "glGetDebugMessageLog", "glPushDebugGroup", "glPopDebugGroup", "glObjectLabel", "glGetObjectLabel", "glObjectPtrLabel", "glGetObjectPtrLabel", "glGetPointerv"]),
     ("GL_ARB_texture_compression", &["glCompressedTexImage1DARB", "glCompressedTexImage2DARB", "glCompressedTexImage3DARB", "glCompressedTexSubImage1DARB", "glCompressedTexSubImage2DARB", "glCompressedTexSubImage3DARB", "glGetCompressedTexImageARB"]),
 ];
 

@@ -73,6 +73,8 @@ pub struct Context {
     /// read there.
     pub(crate) read_fb: Option<SharedFramebuffer>,
     error: Option<GlError>,
+    /// Debug output (GL_KHR_debug, crate::debug): the messages for the errors recorded here.
+    pub(crate) debug: crate::debug::DebugState,
     pub(crate) immediate: Option<Immediate>,
     pub(crate) list: Option<ListBuilder>,
     pub(crate) call_depth: u32,
@@ -101,6 +103,7 @@ impl Context {
             fb: None,
             read_fb: None,
             error: None,
+            debug: Default::default(),
             immediate: None,
             list: None,
             call_depth: 0,
@@ -214,6 +217,7 @@ impl Context {
         if self.error.is_none() {
             self.error = Some(e);
         }
+        self.debug.emit_error(e);
     }
 
     pub fn record(&mut self, r: GlResult) {

@@ -51,6 +51,10 @@ pub enum Cap {
     SampleCoverage,
     /// Mesa accepts the client arrays' names in glEnable too (compatibility contexts).
     ClientArray(ArrayKind),
+    /// GL_DEBUG_OUTPUT and GL_DEBUG_OUTPUT_SYNCHRONOUS (GL_KHR_debug): context state outside
+    /// [`State`] and every attribute group (crate::debug).
+    DebugOutput,
+    DebugOutputSynchronous,
 }
 
 impl Cap {
@@ -115,6 +119,8 @@ impl Cap {
             gl::SAMPLE_ALPHA_TO_COVERAGE => Cap::SampleAlphaToCoverage,
             gl::SAMPLE_ALPHA_TO_ONE => Cap::SampleAlphaToOne,
             gl::SAMPLE_COVERAGE => Cap::SampleCoverage,
+            gl::DEBUG_OUTPUT => Cap::DebugOutput,
+            gl::DEBUG_OUTPUT_SYNCHRONOUS => Cap::DebugOutputSynchronous,
             _ => return client_array_from_gl(e, client_unit).map(Cap::ClientArray),
         })
     }
@@ -139,14 +145,24 @@ impl Context {
     /// glEnable / glDisable.
     pub fn set_enabled(&mut self, cap: Cap, on: bool) -> GlResult {
         self.outside_begin_end()?;
-        let unit = self.state.textures.active;
-        set_enabled_in(&mut self.state, cap, unit, on);
+        match cap {
+            Cap::DebugOutput => self.debug.output = on,
+            Cap::DebugOutputSynchronous => self.debug.synchronous = on,
+            _ => {
+                let unit = self.state.textures.active;
+                set_enabled_in(&mut self.state, cap, unit, on);
+            }
+        }
         Ok(())
     }
 
     /// glIsEnabled.
     pub fn is_enabled(&self, cap: Cap) -> bool {
-        is_enabled_in(&self.state, cap, self.state.textures.active)
+        match cap {
+            Cap::DebugOutput => self.debug.output,
+            Cap::DebugOutputSynchronous => self.debug.synchronous,
+            _ => is_enabled_in(&self.state, cap, self.state.textures.active),
+        }
     }
 
     /// glEnableClientState / glDisableClientState.
@@ -204,6 +220,8 @@ pub fn set_enabled_in(s: &mut State, cap: Cap, unit: usize, on: bool) {
             Cap::SampleAlphaToOne => s.sample_alpha_to_one = on,
             Cap::SampleCoverage => s.sample_coverage = on,
             Cap::ClientArray(k) => s.arrays.get_mut(k).enabled = on,
+            // Not state of State: Context::set_enabled keeps them.
+            Cap::DebugOutput | Cap::DebugOutputSynchronous => {}
         }
 }
 
@@ -244,5 +262,6 @@ pub fn is_enabled_in(s: &State, cap: Cap, unit: usize) -> bool {
             Cap::SampleAlphaToOne => s.sample_alpha_to_one,
             Cap::SampleCoverage => s.sample_coverage,
             Cap::ClientArray(k) => s.arrays.get(k).enabled,
+            Cap::DebugOutput | Cap::DebugOutputSynchronous => false,
         }
 }

@@ -80,7 +80,7 @@ impl GetValue {
     fn normalized(v: &[f32]) -> GetValue {
         GetValue::Normalized(v.iter().map(|&x| x as f64).collect())
     }
-    fn int(v: i64) -> GetValue {
+    pub(crate) fn int(v: i64) -> GetValue {
         GetValue::Ints(vec![v])
     }
     fn enum1(v: u32) -> GetValue {
@@ -320,6 +320,9 @@ pub enum PointerQuery {
     /// GL_FEEDBACK_BUFFER_POINTER, GL_SELECTION_BUFFER_POINTER (crate::select).
     FeedbackBuffer,
     SelectionBuffer,
+    /// GL_DEBUG_CALLBACK_FUNCTION, GL_DEBUG_CALLBACK_USER_PARAM (crate::debug).
+    DebugCallbackFunction,
+    DebugCallbackUserParam,
 }
 
 impl PointerQuery {
@@ -338,6 +341,8 @@ impl PointerQuery {
             gl::TEXTURE_COORD_ARRAY_POINTER => TexCoord(client_unit),
             gl::FEEDBACK_BUFFER_POINTER => return Some(PointerQuery::FeedbackBuffer),
             gl::SELECTION_BUFFER_POINTER => return Some(PointerQuery::SelectionBuffer),
+            gl::DEBUG_CALLBACK_FUNCTION => return Some(PointerQuery::DebugCallbackFunction),
+            gl::DEBUG_CALLBACK_USER_PARAM => return Some(PointerQuery::DebugCallbackUserParam),
             _ => return None,
         }))
     }
@@ -381,6 +386,9 @@ impl Context {
             return Some(v);
         }
         if let Some(v) = constant(pname) {
+            return Some(v);
+        }
+        if let Some(v) = crate::debug::debug_value(&self.debug, pname) {
             return Some(v);
         }
         let t = &s.transform;
@@ -649,6 +657,8 @@ impl Context {
             PointerQuery::Array(k) => self.state.arrays.get(k).pointer,
             PointerQuery::FeedbackBuffer => self.select.feedback_address,
             PointerQuery::SelectionBuffer => self.select.select_address,
+            PointerQuery::DebugCallbackFunction => self.debug.callback.map_or(0, |c| c.function),
+            PointerQuery::DebugCallbackUserParam => self.debug.callback.map_or(0, |c| c.user_param),
         })
     }
 

@@ -70,14 +70,14 @@ pub struct QueryObjectState {
 
 /// One query object.
 #[derive(Clone, Copy, Debug, Default)]
-struct QueryObject {
+pub(crate) struct QueryObject {
     result: u64,
 }
 
 /// A context's query objects and its active SAMPLES_PASSED query.
 #[derive(Default)]
 pub struct Queries {
-    objects: Namespace<QueryObject>,
+    pub(crate) objects: Namespace<QueryObject>,
     /// The name of the active SAMPLES_PASSED query (CURRENT_QUERY), if any.
     active: Option<u32>,
     /// Samples passed since the active query began. Drawing paths that hold the context
@@ -158,7 +158,7 @@ impl Context {
             if self.queries.active == Some(name) {
                 self.queries.end_active();
             }
-            self.queries.objects.names.remove(&name);
+            self.queries.objects.remove(name);
         }
         Ok(())
     }

@@ -18,11 +18,14 @@ pub const MAX_GEN_NAMES: usize = 1 << 24;
 /// One kind of named object. `None` marks a name that glGen* reserved but no object has yet.
 pub struct Namespace<T> {
     pub names: BTreeMap<u32, Option<T>>,
+    /// The debug labels of names (GL_KHR_debug, crate::label): part of the object, so they go
+    /// when the name does.
+    pub labels: BTreeMap<u32, String>,
 }
 
 impl<T> Default for Namespace<T> {
     fn default() -> Self {
-        Namespace { names: BTreeMap::new() }
+        Namespace { names: BTreeMap::new(), labels: BTreeMap::new() }
     }
 }
 
@@ -78,6 +81,7 @@ impl<T> Namespace<T> {
         }
     }
     pub fn remove(&mut self, name: u32) -> Option<T> {
+        self.labels.remove(&name);
         self.names.remove(&name).flatten()
     }
 }

@@ -52,7 +52,7 @@ GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_SGIS_generate_mipmap GL_S
 GL_SGIS_texture_edge_clamp GL_EXT_texture_edge_clamp GL_EXT_vertex_array \
 GL_EXT_texture_object GL_EXT_copy_texture GL_EXT_subtexture GL_EXT_packed_pixels \
 GL_ARB_window_pos GL_MESA_window_pos GL_ARB_occlusion_query GL_ARB_depth_texture GL_ARB_shadow GL_EXT_shadow_funcs GL_ARB_multisample \
-GL_ARB_texture_compression \0";
+GL_ARB_texture_compression GL_KHR_debug \0";
 
 #[no_mangle]
 pub extern "C" fn glGetString(name: u32) -> *const u8 {

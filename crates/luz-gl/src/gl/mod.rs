@@ -2,6 +2,7 @@
 
 pub mod absent;
 pub mod arrays;
+pub mod debug;
 pub mod eval;
 pub mod ext_aliases;
 pub mod get;

@@ -167,6 +167,12 @@ pub fn guard<R>(fallback: R, f: impl FnOnce() -> R) -> R {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or(fallback)
 }
 
+/// Whether luz implements the entry point called `name` (it exists and is not one of the
+/// registry's stubs, gl::unimplemented).
+pub fn implemented(name: &str) -> bool {
+    proc_address(name.as_bytes()) != 0 && gl::unimplemented::ABSENT.binary_search(&name).is_err()
+}
+
 /// The address of the exported entry point called `name`, or 0.
 pub fn proc_address(name: &[u8]) -> usize {
     let Ok(name) = std::str::from_utf8(name) else { return 0 };

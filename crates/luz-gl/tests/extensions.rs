@@ -62,7 +62,7 @@ fn every_advertised_extension_has_its_entry_points() {
             panic!("{ext} is advertised but this test does not know what it brings");
         };
         for p in *procs {
-            assert_ne!(luz_gl::proc_address(p.as_bytes()), 0, "{ext} is advertised but {p} is missing");
+            assert!(luz_gl::implemented(p), "{ext} is advertised but {p} is missing");
         }
     }
 }

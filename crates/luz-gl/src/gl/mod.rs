@@ -15,3 +15,4 @@ pub mod select;
 pub mod state;
 pub mod texture;
 pub mod transform;
+pub mod unimplemented;

@@ -1608,7 +1608,7 @@ mod tests {
         unsafe {
             assert!(!glXGetProcAddressARB(b"glXSwapBuffers\0".as_ptr()).is_null());
             assert!(!glXGetProcAddress(b"glBegin\0".as_ptr()).is_null());
-            assert!(glXGetProcAddress(b"glXCreateContextAttribsARB\0".as_ptr()).is_null());
+            assert!(glXGetProcAddress(b"glXFooBar\0".as_ptr()).is_null());
         }
     }
 }

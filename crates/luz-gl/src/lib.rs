@@ -8,7 +8,8 @@
 //! - No panic crosses the boundary: every entry point runs inside [`with_ctx`] or [`guard`], which
 //!   catch a panic and record `GL_OUT_OF_MEMORY` or return a neutral value instead.
 //! - One engine and one current context per thread, whichever of libOSMesa.so.8 and libGL.so.1
-//!   the program loaded: both are thin libraries that depend on this one.
+//!   the program loaded: both are thin libraries that depend on this one. A context is touched
+//!   only by its one owner ([`current`]): the thread that has it current, through `with_ctx`.
 
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
 // The C entry points (and the Xlib helpers behind GLX) take the program's pointers by the API's
@@ -17,12 +18,12 @@
 
 use luz::Context;
 use luz_core::{GlError, GlResult};
-use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 #[macro_use]
 mod macros;
 pub mod convert;
+pub mod current;
 pub mod gl;
 pub mod glx;
 pub mod osmesa;
@@ -54,61 +55,53 @@ pub enum Surface {
 }
 
 /// A context as the C side holds it: the engine plus what its window system binding needs.
+/// It lives in a [`current::ContextCell`] and is reached through the cell's one owner.
 pub struct GlContext {
     pub engine: Context,
     pub surface: Surface,
     /// The OSMesa format the context was created with (OSMESA_RGBA …).
     pub osmesa_format: u32,
-    /// The thread that has it current, 0 for none (a context is current in one thread at most).
-    pub owner: std::sync::atomic::AtomicU64,
     /// The program's selection and feedback buffers (gl::select).
     pub select: gl::select::ClientBuffers,
 }
 
-thread_local! {
-    static CURRENT: Cell<*mut GlContext> = const { Cell::new(std::ptr::null_mut()) };
-}
-
-/// The current context of this thread, or null.
-pub fn current_ptr() -> *mut GlContext {
-    CURRENT.with(|c| c.get())
-}
-
-pub(crate) fn set_current_ptr(p: *mut GlContext) {
-    CURRENT.with(|c| c.set(p));
-}
-
-/// A small number that names this thread, for context ownership.
-pub(crate) fn thread_tag() -> u64 {
-    thread_local! { static TAG: u64 = {
-        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
-        NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
-    }; }
-    TAG.with(|t| *t)
+/// What is fixed when a context is made, readable by any thread without owning the context.
+pub struct ContextInfo {
+    /// For contexts made later to share its objects (sharelist, share_list).
+    pub share_group: luz::ShareGroup,
+    /// A GLX context's config, render type and share context; None for OSMesa.
+    pub glx: Option<glx::GlxAttributes>,
 }
 
 /// Runs `f` on the current context; with no current context a GL call does nothing (as in
-/// Mesa) and returns `R::default()`. A panic inside is contained and recorded as
-/// GL_OUT_OF_MEMORY (the only error a caller can do nothing about).
+/// Mesa) and returns `R::default()`. A panic inside, on this thread or on a rasterizer worker
+/// (rayon hands it on to this thread), is contained and recorded as GL_OUT_OF_MEMORY (the only
+/// error a caller can do nothing about).
 #[inline]
 pub fn with_ctx<R: Default>(f: impl FnOnce(&mut GlContext) -> R) -> R {
-    let p = current_ptr();
-    if p.is_null() {
-        return R::default();
-    }
-    // SAFETY: `p` was made current on this thread by make-current, which refuses a context
-    // owned by another thread, and destroy unbinds it first; GL calls do not nest, so this is
-    // the only live reference to the context.
-    let ctx = unsafe { &mut *p };
-    match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
+    current::with_current(|owner| match catch_unwind(AssertUnwindSafe(|| f(owner.context()))) {
         Ok(r) => r,
         Err(_) => {
-            // SAFETY: as above; the closure that panicked holds no reference any more.
-            let ctx = unsafe { &mut *p };
-            ctx.engine.record_error(GlError::OutOfMemory);
+            owner.context().engine.record_error(GlError::OutOfMemory);
             R::default()
         }
-    }
+    })
+    .unwrap_or_default()
+}
+
+/// Lets go of a context that stops being current: its image goes to its surface first, as
+/// glFlush would (GLX 1.4 section 3.3.7: an implicit glFlush; Mesa's OSMesa flushes the context
+/// it releases), and then any thread may make it current (or it is freed, if destroyed).
+pub(crate) fn let_go(old: Option<current::Owner>) {
+    let Some(mut old) = old else { return };
+    let c = old.context();
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if matches!(c.surface, Surface::Glx(_)) {
+            let r = c.engine.finish();
+            c.engine.record(r);
+        }
+        present(c);
+    }));
 }
 
 /// Runs an engine command on the current context and records its error.

@@ -4,9 +4,11 @@
 //! In: formats, buffer pointers and sizes from the program. Out: opaque context handles, and the
 //! image copied into the program's buffer at glFlush/glFinish (luz renders into its own
 //! framebuffer, so the buffer is written only there, as with Mesa's gallium OSMesa).
-//! Invariants: a handle is a `Box<GlContext>` turned into a pointer, valid until
-//! OSMesaDestroyContext; the buffer pointer is used only between OSMesaMakeCurrent and the next
-//! OSMesaMakeCurrent or OSMesaDestroyContext of that context, as the API contract says.
+//! Invariants: a handle names a context in [`current`]'s table until OSMesaDestroyContext; an
+//! unknown handle is refused. A context is current in one thread at most: OSMesaMakeCurrent
+//! takes it by compare-exchange and fails for a context current in another thread. The buffer
+//! pointer is used only between OSMesaMakeCurrent and the next OSMesaMakeCurrent or
+//! OSMesaDestroyContext of that context, as the API contract says.
 //!
 //! Where osmesa.h leaves the behaviour open, luz does what Mesa 22's gallium OSMesa
 //! (src/gallium/frontends/osmesa) does and a program can see (tests/c/osmesa_*.c compare them):
@@ -22,17 +24,21 @@
 //! - OSMesaGetDepthBuffer gives a copy of the depth buffer that the first call makes and every
 //!   glFlush/glFinish refreshes: bottom row first, 2 bytes a value for 16 bits, 4 for 24 (z in the
 //!   low 24 bits, the stencil index or 0 above). Without a depth buffer it is GL_FALSE.
+//! - OSMesaDestroyContext of the calling thread's current context unbinds it, as in Mesa. Mesa
+//!   frees a context current in another thread under that thread; luz lets that thread go on
+//!   with it and frees it when it is released (the handle is dead to every other call at once).
+//!   OSMesaGetColorBuffer and OSMesaGetDepthBuffer of a context current in another thread fail.
 //!
 //! Beyond Mesa, as osmesa.h says: sizes above OSMESA_MAX_WIDTH/HEIGHT fail in OSMesaMakeCurrent;
 //! OSMESA_BGR works; a core profile or a version above 1.5 is NULL (luz implements OpenGL 1.5).
 
-use crate::{current_ptr, guard, set_current_ptr, thread_tag, GlContext, Surface};
+use crate::current::{self, Destroyed};
+use crate::{guard, ContextInfo, GlContext, Surface};
 use luz::{ColorFormat, Context, ContextConfig};
 use luz_core::gl;
 use luz_fragment::framebuffer::MAX_DIMENSION;
 use luz_fragment::{Framebuffer, UserFormat};
 use std::ffi::{c_char, c_void, CStr};
-use std::sync::atomic::Ordering;
 
 /// The program's buffer, as OSMesaMakeCurrent gave it.
 pub struct UserBuffer {
@@ -150,7 +156,7 @@ fn color_format(format: u32) -> Option<ColorFormat> {
     })
 }
 
-fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut GlContext) -> *mut GlContext {
+fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut c_void) -> *mut c_void {
     let Some(color) = color_format(format) else { return std::ptr::null_mut() };
     if depth < 0 || stencil < 0 || accum < 0 {
         return std::ptr::null_mut();
@@ -163,30 +169,31 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut GlConte
         accum_bits: if accum > 0 { 16 } else { 0 },
         double_buffered: false,
     };
-    // SAFETY: a non-null share list is a handle this library returned and has not destroyed.
-    let share_ctx = unsafe { share.as_ref() }.map(|s| &s.engine);
-    let mut engine = Context::new(config, share_ctx);
+    // A share list must be a live context (Mesa would read through any pointer).
+    let share_group = match share.is_null() {
+        true => Default::default(),
+        false => match current::lookup(share as usize) {
+            Some(cell) => cell.info.share_group.clone(),
+            None => return std::ptr::null_mut(),
+        },
+    };
+    let mut engine = Context::new(config, Some(&share_group));
     // Mesa's OSMesa clamps fragment colours only on fixed-point buffers until OSMesaColorClamp
     // asks for more (GL_CLAMP_FRAGMENT_COLOR = GL_FIXED_ONLY); fixed-point buffers clamp anyway.
     engine.set_color_clamp(false);
-    let ctx = GlContext {
-        engine,
-        surface: Surface::None,
-        osmesa_format: format,
-        owner: std::sync::atomic::AtomicU64::new(0),
-        select: Default::default(),
-    };
-    Box::into_raw(Box::new(ctx))
+    let share_group = engine.share_group();
+    let ctx = GlContext { engine, surface: Surface::None, osmesa_format: format, select: Default::default() };
+    current::register(ctx, ContextInfo { share_group, glx: None }) as *mut c_void
 }
 
 #[no_mangle]
 pub extern "C" fn OSMesaCreateContext(format: u32, sharelist: *mut c_void) -> *mut c_void {
-    guard(std::ptr::null_mut(), || create(format, 24, 8, 0, sharelist.cast()).cast())
+    guard(std::ptr::null_mut(), || create(format, 24, 8, 0, sharelist))
 }
 
 #[no_mangle]
 pub extern "C" fn OSMesaCreateContextExt(format: u32, depth: i32, stencil: i32, accum: i32, sharelist: *mut c_void) -> *mut c_void {
-    guard(std::ptr::null_mut(), || create(format, depth, stencil, accum, sharelist.cast()).cast())
+    guard(std::ptr::null_mut(), || create(format, depth, stencil, accum, sharelist))
 }
 
 /// OSMesaCreateContextAttribs: pairs of (attribute, value) ended by 0. As in Mesa, the buffers
@@ -226,94 +233,99 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const i32, shareli
         if core || (major, minor) > (1, 5) {
             return std::ptr::null_mut();
         }
-        create(format, depth, stencil, accum, sharelist.cast()).cast()
+        create(format, depth, stencil, accum, sharelist)
     })
 }
 
+/// OSMesaDestroyContext: see the module header for a context current in another thread.
 #[no_mangle]
 pub extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
     guard((), || {
-        let p: *mut GlContext = ctx.cast();
-        if p.is_null() {
+        let handle = ctx as usize;
+        if handle == 0 {
             return;
         }
-        if current_ptr() == p {
-            set_current_ptr(std::ptr::null_mut());
+        // This thread's current context is unbound first (without a flush, as in Mesa).
+        let unbound = match handle == current::current_handle() {
+            true => current::swap_current(None).ok().flatten(),
+            false => None,
+        };
+        if current::destroy(handle) == Destroyed::Unknown && unbound.is_none() {
+            return;
         }
-        // SAFETY: `p` came from Box::into_raw in `create` and is destroyed once, by contract.
-        drop(unsafe { Box::from_raw(p) });
+        drop(unbound);
     })
 }
 
 /// OSMesaMakeCurrent: binds `buffer` (width x height pixels of the context's format and `ty`)
 /// and makes the context current on this thread. A NULL context with a NULL buffer unbinds and
-/// succeeds; any other failure (NULL context or buffer, a size below 1 or above the maximum, a
-/// type the format does not take, a context current in another thread) changes nothing.
+/// succeeds; any other failure (NULL or unknown context, NULL buffer, a size below 1 or above
+/// the maximum, a type the format does not take, a context current in another thread) changes
+/// nothing.
 #[no_mangle]
 pub extern "C" fn OSMesaMakeCurrent(ctx: *mut c_void, buffer: *mut c_void, ty: u32, width: i32, height: i32) -> u8 {
     guard(0, || {
-        let p: *mut GlContext = ctx.cast();
-        let me = thread_tag();
-        if p.is_null() {
+        let handle = ctx as usize;
+        if handle == 0 {
             if !buffer.is_null() {
                 return 0;
             }
-            release_current(p);
-            set_current_ptr(std::ptr::null_mut());
-            return 1;
+            return match current::swap_current(None) {
+                Ok(old) => {
+                    crate::let_go(old);
+                    1
+                }
+                Err(_) => 0,
+            };
         }
-        // SAFETY: a non-null handle is one this library returned and the program has not destroyed.
-        let c = unsafe { &mut *p };
         let max = MAX_DIMENSION as i32;
         if buffer.is_null() || width < 1 || height < 1 || width > max || height > max {
             return 0;
         }
-        let Some(user) = UserFormat::from_osmesa(c.osmesa_format, ty) else { return 0 };
-        // A context is current in one thread at most.
-        let owner = c.owner.load(Ordering::Acquire);
-        if owner != 0 && owner != me {
+        if handle == current::current_handle() {
+            // Already this thread's: bind the new buffer in place.
+            return current::with_current(|o| bind_buffer(o.context(), buffer, ty, width as u32, height as u32))
+                .unwrap_or(false) as u8;
+        }
+        // A context is current in one thread at most: taking it fails if another has it.
+        let Some(mut owner) = current::lookup(handle).and_then(|cell| cell.take()) else { return 0 };
+        if !bind_buffer(owner.context(), buffer, ty, width as u32, height as u32) {
             return 0;
         }
-        let (w, h) = (width as u32, height as u32);
-        if c.engine.bind_drawable_as(w, h, user.color_format()).is_err() {
-            return 0;
-        }
-        // The row length, the Y direction and the depth copy belong to the context.
-        let (row_length, y_up, mut depth_copy) = match std::mem::replace(&mut c.surface, Surface::None) {
-            Surface::OsMesa(b) => (b.row_length, b.y_up, b.depth_copy),
-            _ => (0, true, None),
-        };
-        if let Some(copy) = depth_copy.as_mut() {
-            if (copy.width, copy.height) != (w, h) && !copy.resize(w, h) {
-                depth_copy = None;
+        match current::swap_current(Some(owner)) {
+            Ok(old) => {
+                crate::let_go(old);
+                1
             }
+            Err(_) => 0,
         }
-        c.surface = Surface::OsMesa(UserBuffer { ptr: buffer.cast(), ty, width: w, height: h, row_length, y_up, depth_copy });
-        release_current(p);
-        c.owner.store(me, Ordering::Release);
-        set_current_ptr(p);
-        1
     })
 }
 
-/// Lets go of this thread's current context when `next` (NULL or another context) takes its
-/// place: its image goes to its buffer first, as glFlush would (Mesa flushes the context it
-/// releases, front buffer included), and it may then be made current in another thread.
-fn release_current(next: *mut GlContext) {
-    let old = current_ptr();
-    if old.is_null() || old == next {
-        return;
+/// Binds the program's buffer to `c`; false (nothing changed) for a type the format does not
+/// take or no memory for the buffers.
+fn bind_buffer(c: &mut GlContext, buffer: *mut c_void, ty: u32, w: u32, h: u32) -> bool {
+    let Some(user) = UserFormat::from_osmesa(c.osmesa_format, ty) else { return false };
+    if c.engine.bind_drawable_as(w, h, user.color_format()).is_err() {
+        return false;
     }
-    // SAFETY: the current context is live (destroy unbinds it first) and, being this thread's
-    // current context outside any GL call, referenced nowhere else.
-    let o = unsafe { &mut *old };
-    present(o);
-    o.owner.store(0, Ordering::Release);
+    // The row length, the Y direction and the depth copy belong to the context.
+    let (row_length, y_up, mut depth_copy) = match std::mem::replace(&mut c.surface, Surface::None) {
+        Surface::OsMesa(b) => (b.row_length, b.y_up, b.depth_copy),
+        _ => (0, true, None),
+    };
+    if let Some(copy) = depth_copy.as_mut() {
+        if (copy.width, copy.height) != (w, h) && !copy.resize(w, h) {
+            depth_copy = None;
+        }
+    }
+    c.surface = Surface::OsMesa(UserBuffer { ptr: buffer.cast(), ty, width: w, height: h, row_length, y_up, depth_copy });
+    true
 }
 
 #[no_mangle]
 pub extern "C" fn OSMesaGetCurrentContext() -> *mut c_void {
-    current_ptr().cast()
+    current::current_handle() as *mut c_void
 }
 
 /// OSMesaPixelStore: OSMESA_ROW_LENGTH (kept as given) and OSMESA_Y_UP (non-zero: bottom row
@@ -338,7 +350,7 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: i32, value: *mut i32) {
     }
     let pname = pname as u32;
     let max = || matches!(pname, gl::OSMESA_MAX_WIDTH | gl::OSMESA_MAX_HEIGHT).then_some(MAX_DIMENSION as i32);
-    let v = if current_ptr().is_null() {
+    let v = if current::current_handle() == 0 {
         // No context: Mesa reports no buffer, and its limits.
         if matches!(pname, gl::OSMESA_WIDTH | gl::OSMESA_HEIGHT) { Some(0) } else { max() }
     } else {
@@ -363,60 +375,59 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: i32, value: *mut i32) {
 }
 
 /// OSMesaGetDepthBuffer: the size, the bytes per value (2 or 4) and the program's copy of the
-/// depth buffer (see [`DepthCopy`]); GL_FALSE and zeros without a depth buffer.
+/// depth buffer (see [`DepthCopy`]); GL_FALSE and zeros without a depth buffer (or for a
+/// context current in another thread).
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaGetDepthBuffer(ctx: *mut c_void, width: *mut i32, height: *mut i32, bytes_per_value: *mut i32, buffer: *mut *mut c_void) -> u8 {
     guard(0, || {
+        let found = current::with_handle(ctx as usize, depth_copy).flatten();
+        let (size, copy) = found.unwrap_or(((0, 0, 0), None));
+        let p = copy.unwrap_or(std::ptr::null_mut());
         // SAFETY: the out-pointers, where not NULL, point to one value each.
-        let report = |w: i32, h: i32, bpv: i32| unsafe {
-            crate::convert::write_array(width, &[w]);
-            crate::convert::write_array(height, &[h]);
-            crate::convert::write_array(bytes_per_value, &[bpv]);
-        };
-        let none = || {
-            report(0, 0, 0);
-            // SAFETY: as above.
-            unsafe { crate::convert::write_array(buffer, &[std::ptr::null_mut()]) };
-            0
-        };
-        // SAFETY: a non-null handle is live by contract.
-        let Some(c) = (unsafe { ctx.cast::<GlContext>().as_mut() }) else { return none() };
-        let Surface::OsMesa(buf) = &mut c.surface else { return none() };
-        let Some(guard) = c.engine.framebuffer() else { return none() };
-        let fb: &luz_fragment::Framebuffer = &guard;
-        if fb.depth.is_none() {
-            return none();
+        unsafe {
+            crate::convert::write_array(width, &[size.0]);
+            crate::convert::write_array(height, &[size.1]);
+            crate::convert::write_array(bytes_per_value, &[size.2]);
+            if copy.is_some() || found.is_none() {
+                crate::convert::write_array(buffer, &[p]);
+            }
         }
-        if buf.depth_copy.is_none() {
-            buf.depth_copy = DepthCopy::new(fb).map(|mut copy| {
-                copy.refresh(fb);
-                copy
-            });
-        }
-        let Some(copy) = buf.depth_copy.as_mut() else {
-            // Out of memory for the copy: Mesa reports the size and fails.
-            report(fb.width as i32, fb.height as i32, if fb.depth.as_ref().is_some_and(|d| d.bits <= 16) { 2 } else { 4 });
-            return 0;
-        };
-        report(copy.width as i32, copy.height as i32, copy.bytes_per_value as i32);
-        // SAFETY: as above; the copy stays where it is until the context is bound to a buffer of
-        // another size or destroyed.
-        unsafe { crate::convert::write_array(buffer, &[copy.words.as_mut_ptr().cast::<c_void>()]) };
-        1
+        copy.is_some() as u8
     })
 }
 
+/// What OSMesaGetDepthBuffer reports: (width, height, bytes per value), and the copy's address.
+type DepthReport = ((i32, i32, i32), Option<*mut c_void>);
+
+/// The width, height and bytes per value of `c`'s depth buffer, and the address of its copy
+/// (made by the first call); None without a depth buffer, no copy when memory runs out (Mesa
+/// then reports the size and fails). The copy stays where it is until the context is bound to
+/// a buffer of another size or destroyed.
+fn depth_copy(c: &mut GlContext) -> Option<DepthReport> {
+    let Surface::OsMesa(buf) = &mut c.surface else { return None };
+    let guard = c.engine.framebuffer()?;
+    let fb: &luz_fragment::Framebuffer = &guard;
+    let bytes_per_value = if fb.depth.as_ref()?.bits <= 16 { 2 } else { 4 };
+    if buf.depth_copy.is_none() {
+        buf.depth_copy = DepthCopy::new(fb).map(|mut copy| {
+            copy.refresh(fb);
+            copy
+        });
+    }
+    let size = (fb.width as i32, fb.height as i32, bytes_per_value);
+    Some((size, buf.depth_copy.as_mut().map(|copy| copy.words.as_mut_ptr().cast::<c_void>())))
+}
+
 /// OSMesaGetColorBuffer: the buffer last bound to the context (also once it is no longer
-/// current); GL_FALSE and zeros if it never had one.
+/// current); GL_FALSE and zeros if it never had one (or is current in another thread).
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaGetColorBuffer(ctx: *mut c_void, width: *mut i32, height: *mut i32, format: *mut i32, buffer: *mut *mut c_void) -> u8 {
     guard(0, || {
-        // SAFETY: a non-null handle is live by contract.
-        let c = unsafe { ctx.cast::<GlContext>().as_ref() };
-        let bound = c.and_then(|c| match &c.surface {
+        let bound = current::with_handle(ctx as usize, |c| match &c.surface {
             Surface::OsMesa(b) => Some((b.width as i32, b.height as i32, c.osmesa_format as i32, b.ptr.cast::<c_void>())),
             _ => None,
-        });
+        })
+        .flatten();
         let (w, h, f, p) = bound.unwrap_or((0, 0, 0, std::ptr::null_mut()));
         // SAFETY: the out-pointers, where not NULL, point to one value each.
         unsafe {

@@ -93,12 +93,18 @@ pub struct Context {
     pub(crate) select: crate::select::SelectFeedback,
 }
 
+/// A context's share group (display lists, textures, buffer objects: appendix D), held apart
+/// from the context so that a new context can join it while the first is in use in another
+/// thread.
+#[derive(Clone, Default)]
+pub struct ShareGroup(Arc<Shared>);
+
 impl Context {
-    /// A context; `share` is the share group of another context, or `None` for a new one.
-    pub fn new(config: ContextConfig, share: Option<&Context>) -> Context {
+    /// A context in share group `share` (another context's), or in a new one for `None`.
+    pub fn new(config: ContextConfig, share: Option<&ShareGroup>) -> Context {
         Context {
             state: State::new(0, 0, config.double_buffered),
-            shared: share.map(|c| c.shared.clone()).unwrap_or_default(),
+            shared: share.map(|g| g.0.clone()).unwrap_or_default(),
             config,
             fb: None,
             read_fb: None,
@@ -116,6 +122,11 @@ impl Context {
             render_mode: luz_core::gl::RENDER,
             select: Default::default(),
         }
+    }
+
+    /// The share group this context uses, for [`Context::new`].
+    pub fn share_group(&self) -> ShareGroup {
+        ShareGroup(self.shared.clone())
     }
 
     pub fn config(&self) -> ContextConfig {

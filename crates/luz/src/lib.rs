@@ -42,7 +42,7 @@ pub mod shared;
 pub mod state;
 pub mod textures;
 
-pub use context::{Context, ContextConfig};
+pub use context::{Context, ContextConfig, ShareGroup};
 pub use framebuffer::{FramebufferGuard, SharedFramebuffer};
 pub use luz_core::{gl, GlError, GlResult, Mat4, Vec3, Vec4};
 pub use luz_fragment::ColorFormat;

@@ -8,8 +8,10 @@
 //! glXSwapBuffers and, for single-buffered drawing, at glFlush/glFinish.
 //! Invariants:
 //! - Xlib is opened with dlopen on first use ([`xlib::x`]); without it every call fails cleanly.
-//! - A context is current in one thread at most (the same rule and thread-local pointer as
-//!   OSMesa). A destroyed context that is still current is freed when it is released.
+//! - A context is current in one thread at most, taken by compare-exchange ([`current`], as for
+//!   OSMesa): making a context current that another thread has current is BadAccess. A context
+//!   destroyed while current (in any thread) stays usable by that thread and is freed when it is
+//!   released (section 3.3.7); its handle is dead to every other thread at once.
 //! - The buffers belong to the drawable (GLX 1.4 section 2.2): every context made current on
 //!   a drawable draws into the same `luz::SharedFramebuffer`, kept in the registry, so two
 //!   contexts in two threads on one window see each other's pixels. A double-buffered
@@ -27,17 +29,17 @@ pub mod config;
 pub mod xlib;
 mod xfont;
 
-use crate::{current_ptr, guard, set_current_ptr, thread_tag, GlContext, Surface};
+use crate::current::{self, ContextCell, Owner};
+use crate::{guard, ContextInfo, GlContext, Surface};
 use config::{Config, Request, VisualDesc};
 use luz::{ColorFormat, Context, ContextConfig};
 use luz_core::gl;
 use luz_fragment::ColorBufferId;
 use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void, CStr};
-use std::sync::atomic::Ordering;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 use xlib::{Display, Gc, XVisualInfo, Xid, Xlib};
 
-pub type GlxContext = *mut GlContext;
+pub type GlxContext = *mut c_void;
 pub type GlxFbConfig = *const Config;
 
 // GLX error numbers (added to the error base) and request minor codes (glxproto.h).
@@ -110,8 +112,6 @@ struct DrawableRec {
 struct Registry {
     displays: Vec<(usize, &'static DisplayInfo)>,
     drawables: Vec<DrawableRec>,
-    /// Live GLX contexts (addresses of their `GlContext`).
-    contexts: Vec<usize>,
     /// XVisualInfo pointers luz returned, and the config each stands for.
     visuals: Vec<(usize, u64, &'static Config)>,
     /// The buffers of each drawable a context was made current on.
@@ -131,7 +131,6 @@ struct DrawableBuffers {
 static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
     displays: Vec::new(),
     drawables: Vec::new(),
-    contexts: Vec::new(),
     visuals: Vec::new(),
     buffers: Vec::new(),
 });
@@ -144,8 +143,6 @@ fn registry() -> std::sync::MutexGuard<'static, Registry> {
 pub struct GlxSurface {
     dpy: *mut Display,
     config: &'static Config,
-    render_type: i32,
-    share: usize,
     /// The drawables of the last make-current (0: none).
     draw: Xid,
     read: Xid,
@@ -155,8 +152,27 @@ pub struct GlxSurface {
     gc_target: Xid,
     pixels: Vec<u8>,
     shm: Option<ShmImage>,
-    /// glXDestroyContext was called while the context was current; free it at release.
-    destroy_pending: bool,
+}
+
+impl Drop for GlxSurface {
+    /// The context is freed: its X resources go with it.
+    fn drop(&mut self) {
+        let Some(x) = xlib::x() else { return };
+        drop_shm(x, self.dpy, &mut self.shm);
+        if !self.gc.is_null() {
+            // SAFETY: the GC was made by `show` on this display, and is freed once, here.
+            unsafe { (x.free_gc)(self.dpy, self.gc) };
+        }
+    }
+}
+
+/// What glXQueryContext reports, fixed when the context is made.
+#[derive(Clone, Copy)]
+pub struct GlxAttributes {
+    config: &'static Config,
+    render_type: i32,
+    /// The share context's handle (0: none).
+    share: usize,
 }
 
 /// A shared-memory image for XShmPutImage.
@@ -249,17 +265,13 @@ fn valid_config(info: &DisplayInfo, c: GlxFbConfig) -> Option<&'static Config> {
     info.configs.iter().copied().find(|k| std::ptr::eq(*k, c))
 }
 
-fn valid_context(c: GlxContext) -> bool {
-    !c.is_null() && registry().contexts.contains(&(c as usize))
+/// The context of a live GLX context handle (this thread's current one even if destroyed).
+fn glx_context(c: GlxContext) -> Option<Arc<ContextCell>> {
+    current::lookup(c as usize).filter(|cell| cell.info.glx.is_some())
 }
 
-/// The GLX state of a live GLX context handle.
-fn glx_of(c: GlxContext) -> Option<&'static mut GlContext> {
-    if !valid_context(c) {
-        return None;
-    }
-    // SAFETY: the registry holds only live contexts this module created.
-    Some(unsafe { &mut *c })
+fn valid_context(c: GlxContext) -> bool {
+    glx_context(c).is_some()
 }
 
 /// Whether a drawable of visual layout (depth, class, masks) can take images of `c`.
@@ -638,37 +650,13 @@ fn swap_unbound(x: &Xlib, dpy: *mut Display, drawable: Xid, target: Xid) {
 
 /// Releases this thread's current context: an implicit glFlush (GLX 1.4 section 3.3.7), then
 /// it is no longer owned; a context destroyed while current is freed now.
-fn release_current() {
-    let old = current_ptr();
-    if old.is_null() {
-        return;
-    }
-    // SAFETY: the current context is live until released here.
-    let o = unsafe { &mut *old };
-    if matches!(o.surface, Surface::Glx(_)) {
-        let r = o.engine.finish();
-        o.engine.record(r);
-        present(o);
-    }
-    o.owner.store(0, Ordering::Release);
-    set_current_ptr(std::ptr::null_mut());
-    if let Surface::Glx(s) = &o.surface {
-        if s.destroy_pending {
-            registry().contexts.retain(|c| *c != old as usize);
-            free_context(old);
+fn release_current() -> bool {
+    match current::swap_current(None) {
+        Ok(old) => {
+            crate::let_go(old);
+            true
         }
-    }
-}
-
-fn free_context(p: GlxContext) {
-    // SAFETY: `p` is a context this module boxed, no longer current and no longer registered.
-    let b = unsafe { Box::from_raw(p) };
-    if let (Surface::Glx(mut s), Some(x)) = (b.surface, xlib::x()) {
-        drop_shm(x, s.dpy, &mut s.shm);
-        if !s.gc.is_null() {
-            // SAFETY: the GC was made by `show` on this display.
-            unsafe { (x.free_gc)(s.dpy, s.gc) };
-        }
+        Err(_) => false,
     }
 }
 
@@ -683,10 +671,10 @@ fn create_context(dpy: *mut Display, cfg: GlxFbConfig, render_type: i32, share: 
         x_error(x, dpy, info, code, minor, render_type as Xid);
         return std::ptr::null_mut();
     }
-    let share_ctx = if share.is_null() {
+    let share_group = if share.is_null() {
         None
-    } else if let Some(s) = glx_of(share) {
-        Some(&s.engine)
+    } else if let Some(s) = glx_context(share) {
+        Some(s.info.share_group.clone())
     } else {
         glx_error(x, dpy, info, GLX_BAD_CONTEXT_ERR, minor, share as Xid);
         return std::ptr::null_mut();
@@ -698,13 +686,16 @@ fn create_context(dpy: *mut Display, cfg: GlxFbConfig, render_type: i32, share: 
         accum_bits: c.accum_bits as u32,
         double_buffered: c.double_buffered,
     };
+    let engine = Context::new(config, share_group.as_ref());
+    let info = ContextInfo {
+        share_group: engine.share_group(),
+        glx: Some(GlxAttributes { config: c, render_type, share: share as usize }),
+    };
     let ctx = GlContext {
-        engine: Context::new(config, share_ctx),
+        engine,
         surface: Surface::Glx(GlxSurface {
             dpy,
             config: c,
-            render_type,
-            share: share as usize,
             draw: 0,
             read: 0,
             target: 0,
@@ -712,15 +703,11 @@ fn create_context(dpy: *mut Display, cfg: GlxFbConfig, render_type: i32, share: 
             gc_target: 0,
             pixels: Vec::new(),
             shm: None,
-            destroy_pending: false,
         }),
         osmesa_format: 0,
-        owner: std::sync::atomic::AtomicU64::new(0),
         select: Default::default(),
     };
-    let p = Box::into_raw(Box::new(ctx));
-    registry().contexts.push(p as usize);
-    p
+    current::register(ctx, info) as GlxContext
 }
 
 /// The config a visual stands for: the one luz returned this XVisualInfo for, else the last
@@ -800,9 +787,12 @@ fn read_pairs(list: *const c_int) -> Vec<i32> {
 }
 
 /// Writes `v` to `p` when `p` is not NULL.
-fn put<T>(p: *mut T, v: T) {
+///
+/// # Safety
+/// `p` is NULL or points to room for one `T` (an out-parameter of the program's).
+unsafe fn put<T>(p: *mut T, v: T) {
     if !p.is_null() {
-        // SAFETY: the program passes a pointer to one value.
+        // SAFETY: as the caller promises.
         unsafe { p.write(v) };
     }
 }
@@ -828,8 +818,10 @@ fn malloc_array<T: Copy>(v: &[T]) -> *mut T {
 pub extern "C" fn glXQueryExtension(dpy: *mut Display, error_base: *mut c_int, event_base: *mut c_int) -> c_int {
     guard(0, || {
         let Some((_, info)) = setup(dpy) else { return 0 };
-        put(error_base, info.error_base);
-        put(event_base, info.event_base);
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(error_base, info.error_base) };
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(event_base, info.event_base) };
         1
     })
 }
@@ -840,8 +832,10 @@ pub extern "C" fn glXQueryVersion(dpy: *mut Display, major: *mut c_int, minor: *
         if setup(dpy).is_none() {
             return 0;
         }
-        put(major, 1);
-        put(minor, 4);
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(major, 1) };
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(minor, 4) };
         1
     })
 }
@@ -875,13 +869,15 @@ pub extern "C" fn glXGetClientString(_dpy: *mut Display, name: c_int) -> *const 
 #[no_mangle]
 pub extern "C" fn glXGetFBConfigs(dpy: *mut Display, screen: c_int, nelements: *mut c_int) -> *mut GlxFbConfig {
     guard(std::ptr::null_mut(), || {
-        put(nelements, 0);
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(nelements, 0) };
         let Some((_, info)) = setup(dpy) else { return std::ptr::null_mut() };
         let v: Vec<GlxFbConfig> =
             info.configs.iter().filter(|c| c.screen == screen).map(|c| *c as GlxFbConfig).collect();
         let p = malloc_array(&v);
         if !p.is_null() {
-            put(nelements, v.len() as c_int);
+            // SAFETY: an out-parameter of the program's: NULL or room for one value.
+            unsafe { put(nelements, v.len() as c_int) };
         }
         p
     })
@@ -895,7 +891,8 @@ pub extern "C" fn glXChooseFBConfig(
     nelements: *mut c_int,
 ) -> *mut GlxFbConfig {
     guard(std::ptr::null_mut(), || {
-        put(nelements, 0);
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(nelements, 0) };
         let Some((_, info)) = setup(dpy) else { return std::ptr::null_mut() };
         let Ok(req) = Request::from_fbconfig_list(&read_pairs(attribs)) else { return std::ptr::null_mut() };
         let all: Vec<Config> = info.configs.iter().filter(|c| c.screen == screen).map(|c| (*c).clone()).collect();
@@ -906,7 +903,8 @@ pub extern "C" fn glXChooseFBConfig(
             .collect();
         let p = malloc_array(&chosen);
         if !p.is_null() {
-            put(nelements, chosen.len() as c_int);
+            // SAFETY: an out-parameter of the program's: NULL or room for one value.
+            unsafe { put(nelements, chosen.len() as c_int) };
         }
         p
     })
@@ -924,7 +922,8 @@ pub extern "C" fn glXGetFBConfigAttrib(
         let Some(c) = valid_config(info, cfg) else { return gl::GLX_BAD_ATTRIBUTE as c_int };
         match c.attrib(attribute as u32) {
             Some(v) => {
-                put(value, v);
+                // SAFETY: an out-parameter of the program's: NULL or room for one value.
+                unsafe { put(value, v) };
                 0
             }
             None => gl::GLX_BAD_ATTRIBUTE as c_int,
@@ -962,14 +961,16 @@ pub extern "C" fn glXGetConfig(dpy: *mut Display, vis: *mut XVisualInfo, attrib:
         }
         let Some(c) = config_for_visual(info, vis) else {
             if attrib as u32 == gl::GLX_USE_GL {
-                put(value, 0);
+                // SAFETY: an out-parameter of the program's: NULL or room for one value.
+                unsafe { put(value, 0) };
                 return 0;
             }
             return gl::GLX_BAD_VISUAL as c_int;
         };
         match c.visual_attrib(attrib as u32) {
             Some(v) => {
-                put(value, v);
+                // SAFETY: an out-parameter of the program's: NULL or room for one value.
+                unsafe { put(value, v) };
                 0
             }
             None => gl::GLX_BAD_ATTRIBUTE as c_int,
@@ -1017,48 +1018,50 @@ pub extern "C" fn glXCreateNewContext(
 pub extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GlxContext) {
     guard((), || {
         let Some((x, info)) = setup(dpy) else { return };
-        if !valid_context(ctx) {
+        // A context current somewhere stays usable by that thread (making it current again
+        // included, as in Mesa) and is freed when released (section 3.3.7); destroying it
+        // again meanwhile changes nothing.
+        if !valid_context(ctx) || current::destroy(ctx as usize) == current::Destroyed::Unknown {
             glx_error(x, dpy, info, GLX_BAD_CONTEXT_ERR, X_DESTROY_CONTEXT, ctx as Xid);
-            return;
         }
-        // SAFETY: a registered context is live.
-        let c = unsafe { &mut *ctx };
-        if c.owner.load(Ordering::Acquire) != 0 {
-            // Still current somewhere: it stays usable by that thread (making it current again
-            // included, as in Mesa) and is freed when released (section 3.3.7). Destroying it
-            // again meanwhile changes nothing.
-            if let Surface::Glx(s) = &mut c.surface {
-                s.destroy_pending = true;
-            }
-            return;
-        }
-        registry().contexts.retain(|c| *c != ctx as usize);
-        free_context(ctx);
     })
 }
 
+/// glXCopyContext: `dst` must be current to no thread (BadAccess). A `src` current to another
+/// thread cannot be read while that thread draws with it: BadAccess too, where the GLX spec
+/// leaves the copy racing with that thread.
 #[no_mangle]
 pub extern "C" fn glXCopyContext(dpy: *mut Display, src: GlxContext, dst: GlxContext, mask: c_ulong) {
     guard((), || {
         let Some((x, info)) = setup(dpy) else { return };
-        for c in [src, dst] {
-            if !valid_context(c) {
-                glx_error(x, dpy, info, GLX_BAD_CONTEXT_ERR, X_COPY_CONTEXT, c as Xid);
-                return;
-            }
-        }
+        let (Some(src_cell), Some(dst_cell)) = (glx_context(src), glx_context(dst)) else {
+            let bad = if valid_context(src) { dst } else { src };
+            glx_error(x, dpy, info, GLX_BAD_CONTEXT_ERR, X_COPY_CONTEXT, bad as Xid);
+            return;
+        };
         if src == dst {
             x_error(x, dpy, info, xlib::BAD_MATCH, X_COPY_CONTEXT, 0);
             return;
         }
-        // SAFETY: registered contexts are live, and `src != dst` was checked above, so the two
-        // references are to different contexts.
-        let (s, d) = unsafe { (&*src, &mut *dst) };
-        if d.owner.load(Ordering::Acquire) != 0 {
+        let mine = current::current_handle();
+        let copied = if dst as usize == mine {
+            None
+        } else if src as usize == mine {
+            dst_cell.take_briefly().and_then(|mut d| {
+                current::with_current(|s| d.context().engine.copy_state_from(&s.context().engine, mask as u32))
+            })
+        } else {
+            // Both held briefly, the lower address first, so that two copies never wait on
+            // each other.
+            let (first, second) = if (src as usize) < (dst as usize) { (&src_cell, &dst_cell) } else { (&dst_cell, &src_cell) };
+            first.take_briefly().and_then(|a| second.take_briefly().map(|b| (a, b))).map(|(a, b)| {
+                let (mut s, mut d) = if (src as usize) < (dst as usize) { (a, b) } else { (b, a) };
+                d.context().engine.copy_state_from(&s.context().engine, mask as u32);
+            })
+        };
+        if copied.is_none() {
             x_error(x, dpy, info, xlib::BAD_ACCESS, X_COPY_CONTEXT, 0);
-            return;
         }
-        d.engine.copy_state_from(&s.engine, mask as u32);
     })
 }
 
@@ -1091,15 +1094,17 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
             x_error(x, dpy, info, xlib::BAD_MATCH, minor, draw);
             return 0;
         }
-        release_current();
-        return 1;
+        return release_current() as c_int;
     }
-    let Some(c) = glx_of(ctx) else {
+    let Some(cell) = glx_context(ctx) else {
         glx_error(x, dpy, info, GLX_BAD_CONTEXT_ERR, minor, ctx as Xid);
         return 0;
     };
-    let owner = c.owner.load(Ordering::Acquire);
-    if owner != 0 && owner != thread_tag() {
+    let again = ctx as usize == current::current_handle();
+    // This thread's current context is rebound in place; another is taken by compare-exchange,
+    // which fails while another thread has it current.
+    let taken = if again { None } else { cell.take() };
+    if !again && taken.is_none() {
         x_error(x, dpy, info, xlib::BAD_ACCESS, minor, ctx as Xid);
         return 0;
     }
@@ -1107,8 +1112,7 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
         x_error(x, dpy, info, xlib::BAD_MATCH, minor, draw);
         return 0;
     }
-    let Surface::Glx(s) = &c.surface else { return 0 };
-    let cfg = s.config;
+    let Some(cfg) = cell.info.glx.map(|g| g.config) else { return 0 };
     let mut bound = None;
     let mut read_size = (0, 0);
     for d in [draw, read] {
@@ -1130,55 +1134,86 @@ fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: GlxContext, minor:
         }
     }
     let Some(r) = bound else { return 0 };
-    if current_ptr() != ctx {
-        release_current();
+    let target = BindTarget { dpy, draw, read, read_size, resolved: r };
+    match taken {
+        None => current::with_current(|o| bind(x, info, o, &target, minor)).unwrap_or(false) as c_int,
+        Some(mut owner) => {
+            // The old context lets go first (its implicit flush shows its image).
+            if !release_current() || !bind(x, info, &mut owner, &target, minor) {
+                return 0;
+            }
+            current::swap_current(Some(owner)).is_ok() as c_int
+        }
     }
+}
+
+/// The drawables a make-current binds.
+struct BindTarget {
+    dpy: *mut Display,
+    draw: Xid,
+    read: Xid,
+    read_size: (u32, u32),
+    resolved: Resolved,
+}
+
+/// Binds the context of `owner` to the drawables' buffers; false (BadAlloc raised) when they
+/// cannot be made.
+fn bind(x: &Xlib, info: &DisplayInfo, owner: &mut Owner, t: &BindTarget, minor: u8) -> bool {
+    let c = owner.context();
+    let Surface::Glx(s) = &c.surface else { return false };
+    let cfg = s.config;
+    let r = &t.resolved;
     // The context draws into the drawable's buffers, shared with every context bound to it.
-    match drawable_buffers(dpy, draw, cfg, c.engine.config(), r.width.max(1), r.height.max(1)) {
+    match drawable_buffers(t.dpy, t.draw, cfg, c.engine.config(), r.width.max(1), r.height.max(1)) {
         Ok(fb) => c.engine.bind_framebuffer(fb),
         Err(_) => {
-            x_error(x, dpy, info, xlib::BAD_ALLOC, minor, draw);
-            return 0;
+            x_error(x, t.dpy, info, xlib::BAD_ALLOC, minor, t.draw);
+            return false;
         }
     }
     // A read drawable of its own (glXMakeContextCurrent): pixels are read from its buffers.
-    let read_fb = if read == draw {
+    let read_fb = if t.read == t.draw {
         None
     } else {
-        match drawable_buffers(dpy, read, cfg, c.engine.config(), read_size.0, read_size.1) {
+        match drawable_buffers(t.dpy, t.read, cfg, c.engine.config(), t.read_size.0, t.read_size.1) {
             Ok(fb) => Some(fb),
             Err(_) => {
-                x_error(x, dpy, info, xlib::BAD_ALLOC, minor, read);
-                return 0;
+                x_error(x, t.dpy, info, xlib::BAD_ALLOC, minor, t.read);
+                return false;
             }
         }
     };
     c.engine.bind_read_framebuffer(read_fb);
-    let Surface::Glx(s) = &mut c.surface else { return 0 };
-    s.dpy = dpy;
-    s.draw = draw;
-    s.read = read;
+    let Surface::Glx(s) = &mut c.surface else { return false };
+    s.dpy = t.dpy;
+    s.draw = t.draw;
+    s.read = t.read;
     s.target = if r.kind == Kind::Pbuffer { 0 } else { r.target };
-    c.owner.store(thread_tag(), Ordering::Release);
-    set_current_ptr(ctx);
-    1
+    true
 }
 
-/// The current GLX context's state, if the current context is a GLX one.
-fn current_glx() -> Option<&'static GlxSurface> {
-    let p = current_ptr();
-    // SAFETY: the current context is live while current.
-    let c = unsafe { p.as_ref() }?;
-    match &c.surface {
-        Surface::Glx(s) => Some(s),
+/// What the current GLX context is bound to, copied out of it.
+#[derive(Clone, Copy)]
+pub(crate) struct CurrentGlx {
+    pub dpy: *mut Display,
+    pub screen: c_int,
+    draw: Xid,
+    read: Xid,
+}
+
+/// The current context's binding, if the current context is a GLX one.
+pub(crate) fn current_glx() -> Option<CurrentGlx> {
+    current::with_current(|o| match &o.context().surface {
+        Surface::Glx(s) => Some(CurrentGlx { dpy: s.dpy, screen: s.config.screen, draw: s.draw, read: s.read }),
         _ => None,
-    }
+    })
+    .flatten()
 }
 
 #[no_mangle]
 pub extern "C" fn glXGetCurrentContext() -> GlxContext {
     if current_glx().is_some() {
-        current_ptr()
+        current::current_handle() as GlxContext
     } else {
         std::ptr::null_mut()
     }
@@ -1203,11 +1238,10 @@ pub extern "C" fn glXGetCurrentDisplay() -> *mut Display {
 pub extern "C" fn glXQueryContext(dpy: *mut Display, ctx: GlxContext, attribute: c_int, value: *mut c_int) -> c_int {
     guard(gl::GLX_BAD_CONTEXT as c_int, || {
         let Some((x, info)) = setup(dpy) else { return gl::GLX_NO_EXTENSION as c_int };
-        let Some(c) = glx_of(ctx) else {
+        let Some(s) = glx_context(ctx).and_then(|c| c.info.glx) else {
             glx_error(x, dpy, info, GLX_BAD_CONTEXT_ERR, X_QUERY_CONTEXT, ctx as Xid);
             return gl::GLX_BAD_CONTEXT as c_int;
         };
-        let Surface::Glx(s) = &c.surface else { return gl::GLX_BAD_CONTEXT as c_int };
         let v = match attribute as u32 {
             gl::GLX_FBCONFIG_ID => s.config.id,
             gl::GLX_RENDER_TYPE => s.render_type,
@@ -1216,7 +1250,8 @@ pub extern "C" fn glXQueryContext(dpy: *mut Display, ctx: GlxContext, attribute:
             gl::GLX_VISUAL_ID_EXT => s.config.visualid as c_int,
             _ => return gl::GLX_BAD_ATTRIBUTE as c_int,
         };
-        put(value, v);
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(value, v) };
         0
     })
 }
@@ -1254,15 +1289,13 @@ fn free_xid(x: &Xlib, dpy: *mut Display, xid: Xid) {
 /// Unbinds the current context from `xid` if it is bound to it (a destroyed drawable).
 fn forget_current_drawable(dpy: *mut Display, xid: Xid) {
     forget_buffers(dpy, xid);
-    let p = current_ptr();
-    // SAFETY: the current context is live.
-    if let Some(c) = unsafe { p.as_mut() } {
-        if let Surface::Glx(s) = &mut c.surface {
+    current::with_current(|o| {
+        if let Surface::Glx(s) = &mut o.context().surface {
             if s.dpy == dpy && (s.draw == xid || s.read == xid) {
                 s.target = 0;
             }
         }
-    }
+    });
 }
 
 #[no_mangle]
@@ -1483,7 +1516,8 @@ pub unsafe extern "C" fn glXQueryDrawable(dpy: *mut Display, draw: Xid, attribut
             // extensions luz does not have: the value is left alone, as Mesa does.
             _ => return,
         };
-        put(value, v);
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(value, v) };
     })
 }
 
@@ -1493,17 +1527,18 @@ pub unsafe extern "C" fn glXQueryDrawable(dpy: *mut Display, draw: Xid, attribut
 pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: Xid) {
     guard((), || {
         let Some((x, info)) = setup(dpy) else { return };
-        let p = current_ptr();
-        // SAFETY: the current context is live.
-        if let Some(c) = unsafe { p.as_mut() } {
+        let swapped = crate::with_ctx(|c| {
             let mine = matches!(&c.surface, Surface::Glx(s) if s.dpy == dpy && s.draw == drawable && drawable != 0);
             if mine {
                 let r = c.engine.finish();
                 c.engine.record(r);
                 show(c, ColorBufferId::Back);
                 follow_size(c);
-                return;
             }
+            mine
+        });
+        if swapped {
+            return;
         }
         match resolve(x, dpy, drawable) {
             None => glx_error(x, dpy, info, GLX_BAD_DRAWABLE_ERR, X_SWAP_BUFFERS, drawable),

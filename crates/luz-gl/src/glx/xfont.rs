@@ -271,7 +271,7 @@ unsafe fn destroy_image(x: &Xlib, image: *mut XImage) {
 
 /// glXUseXFont's body (see the module header).
 pub fn use_x_font(font: Xid, first: c_int, count: c_int, list_base: c_int) {
-    let Some((dpy, screen)) = super::current_glx().map(|s| (s.dpy, s.config.screen)) else { return };
+    let Some((dpy, screen)) = super::current_glx().map(|s| (s.dpy, s.screen)) else { return };
     let Some(x) = xlib::x() else { return };
     // SAFETY: `dpy` is the display of the current context; XQueryFont returns NULL for a bad
     // font (Xlib keeps that BadFont from the program's handler); the structure is freed once

@@ -234,6 +234,18 @@ int main(int argc, char **argv)
     report_read("pbuffer", 19, 9);
     glGetIntegerv(GL_VIEWPORT, vp);
     printf("pbuffer viewport: %d %d %d %d\n", vp[0], vp[1], vp[2], vp[3]);
+    /* Events (GLX 1.4 section 3.3.9): the mask glXSelectEvent stores, per drawable. */
+    unsigned long selected = 99;
+    unsigned int event_mask = 99;
+    glXGetSelectedEvent(dpy, pb, &selected);
+    printf("pbuffer events before: 0x%lx\n", selected);
+    glXSelectEvent(dpy, pb, GLX_PBUFFER_CLOBBER_MASK);
+    glXGetSelectedEvent(dpy, pb, &selected);
+    glXQueryDrawable(dpy, pb, GLX_EVENT_MASK, &event_mask);
+    printf("pbuffer events selected: 0x%lx query 0x%x\n", selected, event_mask);
+    glXSelectEvent(dpy, pb, 0);
+    glXGetSelectedEvent(dpy, pb, &selected);
+    printf("pbuffer events cleared: 0x%lx\n", selected);
     printf("gl errors: 0x%x\n", glGetError());
     printf("x errors so far: %d\n", error_count);
 
@@ -271,6 +283,14 @@ int main(int argc, char **argv)
         int r = glXMakeCurrent(dpy, dead, ctx);
         printf("destroyed window: returned %d, errors %d, glx code %d (GLXBadDrawable %d)\n", r, error_count,
                last_error - eb, GLXBadDrawable);
+        /* glXSelectEvent / glXGetSelectedEvent of a drawable that does not exist. */
+        unsigned long ev = 99;
+        error_count = 0;
+        glXSelectEvent(dpy, 0x7fffff0, GLX_PBUFFER_CLOBBER_MASK);
+        glXGetSelectedEvent(dpy, 0x7fffff0, &ev);
+        XSync(dpy, False);
+        printf("events of a bad drawable: errors %d, glx code %d (GLXBadDrawable %d), mask 0x%lx\n", error_count,
+               last_error - eb, GLXBadDrawable, ev);
         /* A bad context. */
         error_count = 0;
         r = glXMakeCurrent(dpy, win, (GLXContext)(void *)&t);

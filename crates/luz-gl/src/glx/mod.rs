@@ -65,6 +65,7 @@ const X_MAKE_CONTEXT_CURRENT: u8 = 26;
 const X_CREATE_PBUFFER: u8 = 27;
 const X_DESTROY_PBUFFER: u8 = 28;
 const X_GET_DRAWABLE_ATTRIBUTES: u8 = 29;
+const X_CHANGE_DRAWABLE_ATTRIBUTES: u8 = 30;
 const X_CREATE_WINDOW: u8 = 31;
 const X_DESTROY_WINDOW: u8 = 32;
 
@@ -116,6 +117,8 @@ struct Registry {
     visuals: Vec<(usize, u64, &'static Config)>,
     /// The buffers of each drawable a context was made current on.
     buffers: Vec<DrawableBuffers>,
+    /// glXSelectEvent's mask of each drawable it was called for: (display, drawable, mask).
+    event_masks: Vec<(usize, Xid, c_ulong)>,
 }
 
 struct DrawableBuffers {
@@ -133,6 +136,7 @@ static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
     drawables: Vec::new(),
     visuals: Vec::new(),
     buffers: Vec::new(),
+    event_masks: Vec::new(),
 });
 
 fn registry() -> std::sync::MutexGuard<'static, Registry> {
@@ -1267,6 +1271,7 @@ fn add_drawable(rec: DrawableRec) {
 fn take_drawable(dpy: *mut Display, xid: Xid, kind: Kind) -> Option<DrawableRec> {
     let mut r = registry();
     let i = r.drawables.iter().position(|d| d.dpy == dpy as usize && d.xid == xid && d.kind == kind)?;
+    r.event_masks.retain(|e| !(e.0 == dpy as usize && e.1 == xid));
     Some(r.drawables.remove(i))
 }
 
@@ -1511,13 +1516,56 @@ pub unsafe extern "C" fn glXQueryDrawable(dpy: *mut Display, draw: Xid, attribut
             gl::GLX_PRESERVED_CONTENTS => rec.map(|d| d.preserved).unwrap_or(true) as u32,
             gl::GLX_LARGEST_PBUFFER => rec.map(|d| d.largest).unwrap_or(false) as u32,
             gl::GLX_FBCONFIG_ID => cfg.map(|c| c.id as u32).unwrap_or(0),
-            gl::GLX_EVENT_MASK => 0,
+            gl::GLX_EVENT_MASK => selected_events(dpy, draw) as u32,
             // Other attributes (GLX_SWAP_INTERVAL_EXT, GLX_TEXTURE_FORMAT_EXT …) belong to
             // extensions luz does not have: the value is left alone, as Mesa does.
             _ => return,
         };
         // SAFETY: an out-parameter of the program's: NULL or room for one value.
         unsafe { put(value, v) };
+    })
+}
+
+// ---- Events (section 3.3.9) ----
+
+/// The event mask glXSelectEvent gave `draw`, 0 if none.
+fn selected_events(dpy: *mut Display, draw: Xid) -> c_ulong {
+    let r = registry();
+    r.event_masks.iter().find(|e| e.0 == dpy as usize && e.1 == draw).map(|e| e.2).unwrap_or(0)
+}
+
+/// glXSelectEvent: the events `draw` is to send (GLX_PBUFFER_CLOBBER_MASK is the one GLX 1.4
+/// defines), kept as given, replacing the last mask; GLXBadDrawable for a drawable that is
+/// neither a GLX drawable nor an X window. luz's pbuffers live in client memory and are never
+/// clobbered, so no GLX_PBUFFER_CLOBBER event is ever sent.
+#[no_mangle]
+pub extern "C" fn glXSelectEvent(dpy: *mut Display, draw: Xid, event_mask: c_ulong) {
+    guard((), || {
+        let Some((x, info)) = setup(dpy) else { return };
+        if resolve(x, dpy, draw).is_none() {
+            glx_error(x, dpy, info, GLX_BAD_DRAWABLE_ERR, X_CHANGE_DRAWABLE_ATTRIBUTES, draw);
+            return;
+        }
+        let mut r = registry();
+        r.event_masks.retain(|e| !(e.0 == dpy as usize && e.1 == draw));
+        if event_mask != 0 {
+            r.event_masks.push((dpy as usize, draw, event_mask));
+        }
+    })
+}
+
+/// glXGetSelectedEvent: the mask glXSelectEvent last gave `draw` (0 if never);
+/// GLXBadDrawable, and nothing written, for an unknown drawable.
+#[no_mangle]
+pub unsafe extern "C" fn glXGetSelectedEvent(dpy: *mut Display, draw: Xid, event_mask: *mut c_ulong) {
+    guard((), || {
+        let Some((x, info)) = setup(dpy) else { return };
+        if resolve(x, dpy, draw).is_none() {
+            glx_error(x, dpy, info, GLX_BAD_DRAWABLE_ERR, X_GET_DRAWABLE_ATTRIBUTES, draw);
+            return;
+        }
+        // SAFETY: an out-parameter of the program's: NULL or room for one value.
+        unsafe { put(event_mask, selected_events(dpy, draw)) };
     })
 }
 

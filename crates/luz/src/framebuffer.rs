@@ -69,14 +69,18 @@ impl SharedFramebuffer {
         SharedFramebuffer(Arc::new(Locked { fb: Mutex::new(fb), holder: AtomicUsize::new(0) }))
     }
 
-    /// Locks it; a panic of another thread while it held the lock leaves the pixels as they
-    /// were, which is still a framebuffer, so the lock is taken anyway. Locking it again from
-    /// the thread that holds it is a bug of the engine, which would otherwise hang the
-    /// program: it panics instead (the C boundary turns that into an error).
+    /// Locks it. A command that panicked while it held the lock (on its thread or a band
+    /// worker's) leaves pixels half drawn, which are still a framebuffer: the lock is taken
+    /// anyway and the poison cleared, so one contained panic does not fail every later command.
+    /// Locking it again from the thread that holds it is a bug of the engine, which would
+    /// otherwise hang the program: it panics instead (the C boundary turns that into an error).
     pub fn lock(&self) -> FramebufferGuard<'_> {
         let me = thread_tag();
         assert_ne!(self.0.holder.load(Ordering::Acquire), me, "the framebuffer is locked twice by one thread");
-        let guard = self.0.fb.lock().unwrap_or_else(|e| e.into_inner());
+        let guard = self.0.fb.lock().unwrap_or_else(|e| {
+            self.0.fb.clear_poison();
+            e.into_inner()
+        });
         self.0.holder.store(me, Ordering::Release);
         FramebufferGuard { guard, holder: &self.0.holder }
     }
@@ -154,6 +158,25 @@ mod tests {
         drop(shared.lock());
         let other = shared.clone();
         std::thread::spawn(move || drop(other.lock())).join().unwrap();
+    }
+
+    #[test]
+    fn a_panic_while_locked_leaves_the_lock_usable() {
+        let shared = SharedFramebuffer::new(Framebuffer::new(1, 1, ColorFormat::Rgba8, 0, 0, 0).unwrap());
+        let other = shared.clone();
+        let panicked = std::thread::spawn(move || {
+            let mut fb = other.lock();
+            fb.color.data[0] = 7;
+            panic!("a command panics while drawing");
+        })
+        .join();
+        assert!(panicked.is_err());
+        assert!(shared.0.fb.is_poisoned());
+        // The next command gets the pixels as they were left, and the poison is gone.
+        assert_eq!(shared.lock().color.data[0], 7);
+        assert!(!shared.0.fb.is_poisoned());
+        let again = shared.clone();
+        std::thread::spawn(move || drop(again.lock())).join().unwrap();
     }
 
     #[test]

@@ -25,6 +25,7 @@ pub mod debug;
 pub mod draw;
 pub mod enable;
 pub mod eval;
+pub mod fault;
 pub mod framebuffer;
 pub mod get;
 pub mod immediate;

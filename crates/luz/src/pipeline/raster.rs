@@ -252,10 +252,11 @@ impl Raster<'_, '_> {
             // the number of threads.
             let mut bands = self.fb.bands_mut(TILE as u32);
             let first = ty_first as usize;
-            bands[first..first + rows as usize]
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(ty, view)| row(ty as i32, view));
+            let inject_panic = crate::fault::take_band_panic();
+            bands[first..first + rows as usize].par_iter_mut().enumerate().for_each(|(ty, view)| {
+                assert!(!(inject_panic && ty == 0), "a band panic injected by a test");
+                row(ty as i32, view)
+            });
         } else {
             let fb: &mut Framebuffer = self.fb;
             for ty in 0..rows {

@@ -323,7 +323,7 @@ pub fn x() -> Option<&'static Xlib> {
 
 /// Set while [`trap`] runs: the error code of the last X error, 0 for none.
 static TRAPPED: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
-/// Serialises [`trap`]: the error handler is process-wide.
+/// Serialises [`trap`] and [`raise`]'s look at the handler: the error handler is process-wide.
 static TRAP_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 unsafe extern "C" fn trap_handler(_dpy: *mut Display, ev: *mut XErrorEvent) -> c_int {
@@ -352,11 +352,21 @@ pub fn trap<R>(x: &Xlib, dpy: *mut Display, f: impl FnOnce() -> R) -> (R, u8) {
 /// Reports an error the way Xlib reports one from the server: the program's error handler is
 /// called with a synthesized event (Mesa's xlib GLX calls `_XError` to the same effect).
 pub fn raise(x: &Xlib, dpy: *mut Display, error_code: u8, request_code: u8, minor_code: u8, resource: Xid) {
-    // SAFETY: setting the handler to NULL installs Xlib's default and returns the program's,
-    // which is put back at once; the event lives across the call.
+    // The handler is read under the trap's lock: without it another thread's raise could read
+    // Xlib's default (which exits) in between, or a trap's temporary handler. It is called with
+    // the lock released, so a handler that calls GLX again does not wait on itself.
+    let handler = {
+        let _held = TRAP_LOCK.lock().unwrap_or_else(|e| e.into_inner());
+        // SAFETY: setting the handler to NULL installs Xlib's default and returns the
+        // program's, which is put back at once.
+        unsafe {
+            let handler = (x.set_error_handler)(None);
+            (x.set_error_handler)(handler);
+            handler
+        }
+    };
+    // SAFETY: the event lives across the call of the program's handler.
     unsafe {
-        let handler = (x.set_error_handler)(None);
-        (x.set_error_handler)(handler);
         let mut ev = XErrorEvent {
             type_: 0,
             display: dpy,

@@ -32,7 +32,7 @@
 //! Beyond Mesa, as osmesa.h says: sizes above OSMESA_MAX_WIDTH/HEIGHT fail in OSMesaMakeCurrent;
 //! OSMESA_BGR works; a core profile or a version above 1.5 is NULL (luz implements OpenGL 1.5).
 
-use crate::current::{self, Destroyed};
+use crate::current;
 use crate::{guard, ContextInfo, GlContext, Surface};
 use luz::{ColorFormat, Context, ContextConfig};
 use luz_core::gl;
@@ -245,14 +245,13 @@ pub extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
         if handle == 0 {
             return;
         }
-        // This thread's current context is unbound first (without a flush, as in Mesa).
+        // This thread's current context is unbound (without a flush, as in Mesa) and freed
+        // with its owner; one current in another thread is freed when that thread releases it.
         let unbound = match handle == current::current_handle() {
             true => current::swap_current(None).ok().flatten(),
             false => None,
         };
-        if current::destroy(handle) == Destroyed::Unknown && unbound.is_none() {
-            return;
-        }
+        current::destroy(handle);
         drop(unbound);
     })
 }
@@ -636,6 +635,42 @@ mod tests {
         assert_eq!(bbuf, [0, 255, 0, 255]);
         OSMesaDestroyContext(a);
         OSMesaDestroyContext(b);
+    }
+
+    #[test]
+    fn a_context_current_in_another_thread_is_refused_and_outlives_its_destroy() {
+        let ctx = OSMesaCreateContextExt(gl::OSMESA_RGBA, 0, 0, 0, null_mut()) as usize;
+        let barrier = std::sync::Arc::new(std::sync::Barrier::new(2));
+        let b = barrier.clone();
+        let other = std::thread::spawn(move || {
+            let c = ctx as *mut c_void;
+            let mut buf = [0u8; 4];
+            assert_eq!(OSMesaMakeCurrent(c, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1), 1);
+            b.wait();
+            // The main thread tries to take it, then destroys it.
+            b.wait();
+            assert_eq!(OSMesaGetCurrentContext(), c, "still this thread's");
+            glClearColor(0.0, 1.0, 0.0, 1.0);
+            glClear(gl::COLOR_BUFFER_BIT);
+            glFinish();
+            assert_eq!(buf, [0, 255, 0, 255]);
+            assert_eq!(OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0), 1);
+            // Released, it is gone.
+            assert_eq!(OSMesaMakeCurrent(c, buf.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1), 0);
+        });
+        barrier.wait();
+        let c = ctx as *mut c_void;
+        let mut mine = [0u8; 4];
+        assert_eq!(OSMesaMakeCurrent(c, mine.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1), 0);
+        assert!(OSMesaGetCurrentContext().is_null());
+        let (mut w, mut p) = (-1, null_mut::<c_void>());
+        // SAFETY: one value behind each pointer (or NULL).
+        assert_eq!(unsafe { OSMesaGetColorBuffer(c, &mut w, null_mut(), null_mut(), &mut p) }, 0);
+        assert_eq!((w, p), (0, null_mut()));
+        OSMesaDestroyContext(c);
+        assert_eq!(OSMesaMakeCurrent(c, mine.as_mut_ptr().cast(), gl::UNSIGNED_BYTE, 1, 1), 0);
+        barrier.wait();
+        other.join().unwrap();
     }
 
     #[test]

@@ -14,7 +14,7 @@ static const char *failures_program = "soak";
 static long failures;
 static pthread_mutex_t failures_lock = PTHREAD_MUTEX_INITIALIZER;
 
-static void fail(const char *what, int who, long when)
+static inline void fail(const char *what, int who, long when)
 {
     pthread_mutex_lock(&failures_lock);
     if (failures < 20)
@@ -25,7 +25,7 @@ static void fail(const char *what, int who, long when)
 
 /* THREADS (2 to MAX_THREADS, default 2) and ROUNDS (default `rounds_default`) from the command
  * line; 0 and a usage line for bad ones. */
-static int race_args(int argc, char **argv, const char *program, int rounds_default, int *threads, int *rounds)
+static inline int race_args(int argc, char **argv, const char *program, int rounds_default, int *threads, int *rounds)
 {
     *threads = argc > 1 ? atoi(argv[1]) : 2;
     *rounds = argc > 2 ? atoi(argv[2]) : rounds_default;

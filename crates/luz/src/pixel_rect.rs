@@ -113,9 +113,11 @@ fn checked_size(w: i32, h: i32) -> GlResult<(usize, usize)> {
     Ok((w as usize, h as usize))
 }
 
-/// Round half away from zero, saturating (Mesa's IROUND).
+/// Round half away from zero (Mesa's IROUND), kept in f64: no saturation to the i32 range,
+/// which would move a rectangle at +-1e38 by 1e38 onto the screen (with a zoom of -1e30 its
+/// groups stay 1e38 away; [`zoom_map`] takes any finite origin).
 fn round_away(v: f32) -> f64 {
-    (v as f64).round().clamp(i32::MIN as f64, i32::MAX as f64)
+    (v as f64).round()
 }
 
 fn clamp01(v: f32) -> f32 {
@@ -129,9 +131,14 @@ fn clamp01(v: f32) -> f32 {
 /// For each pixel coordinate in `[lo, hi)` (window pixels, clipped), the group of a row (or
 /// column) of `n` groups at `origin` with zoom `z` whose span holds the pixel's centre, if any.
 /// Returns the first pixel and the group of each pixel from there.
+///
+/// The work and the returned vector are bounded by the clip range `hi - lo` (the framebuffer
+/// and scissor), never by the zoomed size `z * n`: the span's ends are clamped to `[lo, hi]` in
+/// f64 before they become integers, so an origin of +-FLT_MAX or 1e15 and any zoom give a
+/// range inside the clip (possibly empty), and a NaN origin gives no group.
 fn zoom_map(origin: f64, z: f32, n: usize, lo: i32, hi: i32) -> (i32, Vec<Option<usize>>) {
     let z = z as f64;
-    if z == 0.0 || n == 0 || lo >= hi {
+    if z == 0.0 || n == 0 || lo >= hi || origin.is_nan() {
         return (lo, Vec::new());
     }
     let end = origin + z * n as f64;
@@ -140,10 +147,17 @@ fn zoom_map(origin: f64, z: f32, n: usize, lo: i32, hi: i32) -> (i32, Vec<Option
     } else {
         (end, origin)
     };
-    // Centres in [a, b): pixels ceil(a - 1/2) .. ceil(b - 1/2).
-    let first = ((a - 0.5).ceil().max(lo as f64)) as i32;
-    let last = ((b - 0.5).ceil().min(hi as f64)) as i32;
-    let mut groups = Vec::with_capacity((last - first).max(0) as usize);
+    // Centres in [a, b): pixels ceil(a - 1/2) .. ceil(b - 1/2), clamped to [lo, hi] while
+    // still in f64 (max and min also take a NaN end to the clip bound).
+    let (lo_f, hi_f) = (lo as f64, hi as f64);
+    let first_f = (a - 0.5).ceil().max(lo_f).min(hi_f);
+    let last_f = (b - 0.5).ceil().min(hi_f).max(lo_f);
+    if !(first_f < last_f) {
+        return (lo, Vec::new());
+    }
+    // Both are integers in [lo, hi] now: the casts are exact and the difference fits.
+    let (first, last) = (first_f as i32, last_f as i32);
+    let mut groups = Vec::with_capacity((last as i64 - first as i64) as usize);
     for p in first..last {
         let t = (p as f64 + 0.5 - origin) / z;
         let g = if z > 0.0 { t.floor() } else { t.ceil() - 1.0 };
@@ -718,6 +732,35 @@ mod tests {
         // Clipping to [1, 3) keeps the groups of pixels 1 and 2.
         assert_eq!(zoom_map(0.0, 1.0, 5, 1, 3), (1, vec![Some(1), Some(2)]));
         assert!(zoom_map(0.0, 0.0, 5, 0, 10).1.is_empty());
+    }
+
+    #[test]
+    fn zoom_map_stays_inside_the_clip_for_extreme_origins() {
+        // The glBitmap: origins of -FLT_MAX and 1e15, zooms of both signs. Each answer
+        // is inside [lo, hi), whatever the zoomed size.
+        let cases = [
+            (-(f32::MAX as f64), -2.0, 1076),
+            (-(f32::MAX as f64), 1.0, 1076),
+            (f32::MAX as f64, -20.0, 154),
+            (1e15, 1.0, 154),
+            (-1e15, -2.0, 154),
+            (-1e15, f32::MAX, 154),
+            (0.0, -f32::MAX, 154),
+            (f64::NAN, 1.0, 10),
+            (5.0, f32::INFINITY, 10),
+            (f64::INFINITY, -1.0, 10),
+        ];
+        for (origin, z, n) in cases {
+            let (first, groups) = zoom_map(origin, z, n, 13, 310);
+            assert!(groups.len() <= 297, "{origin} {z} {n}: {}", groups.len());
+            if !groups.is_empty() {
+                assert!(first >= 13 && first as usize + groups.len() <= 310);
+            }
+        }
+        // A huge zoom from inside the clip covers the rest of it with group 0.
+        let (first, groups) = zoom_map(20.0, 1e30, 1, 13, 310);
+        assert_eq!((first, groups.len()), (20, 290));
+        assert!(groups.iter().all(|g| *g == Some(0)));
     }
 
     #[test]

@@ -119,7 +119,9 @@ impl Context {
             point_size: r.point_size,
             point_size_min: r.point_size_min,
             point_size_max: r.point_size_max,
-            line_width: r.line_width,
+            // glLineWidth keeps any positive width; rasterization uses it capped at the
+            // advertised GL_LINE_WIDTH_RANGE maximum, as Mesa clamps to its own.
+            line_width: r.line_width.min(crate::limits::MAX_LINE_WIDTH),
             line_stipple: r.line_stipple_enabled.then_some(LineStipple {
                 factor: r.line_stipple_factor.clamp(1, 256) as u32,
                 pattern: r.line_stipple_pattern,

@@ -106,12 +106,22 @@ pub struct PolyVertex {
 
 /// Clips a convex polygon. `poly` holds its vertices in order; on return it holds the clipped
 /// polygon (empty when nothing is left). `scratch` is working space.
+///
+/// A polygon with a vertex whose clip coordinates are not all finite (NaN or infinite x, y, z
+/// or w) is discarded whole, in every polygon mode: the spec leaves such input undefined, and
+/// Mesa's clipper drops the triangle, so polygon mode POINT or LINE draws none of its other
+/// vertices or edges either (measured with llvmpipe and softpipe).
 pub fn clip_polygon(verts: &mut ClipVerts, planes: &ClipPlanes, poly: &mut Vec<PolyVertex>, scratch: &mut Vec<PolyVertex>) {
     let mut all_codes = 0u32;
     let mut any_codes = 0u32;
     let mut first = true;
     for pv in poly.iter() {
-        let c = planes.outcode(verts.vertex(pv.index));
+        let v = verts.vertex(pv.index);
+        if !v[..4].iter().all(|c| c.is_finite()) {
+            poly.clear();
+            return;
+        }
+        let c = planes.outcode(v);
         any_codes |= c;
         all_codes = if first { c } else { all_codes & c };
         first = false;
@@ -140,12 +150,17 @@ pub fn clip_polygon(verts: &mut ClipVerts, planes: &ClipPlanes, poly: &mut Vec<P
                 scratch.push(cur);
             }
             if cur_in != next_in {
-                // Interpolate from the inside vertex towards the outside one, so that the
-                // result does not depend on the direction the edge is walked.
+                // Interpolate from the endpoint nearer the plane (the inside one on a tie), so
+                // that the result does not depend on the direction the edge is walked and t is
+                // at most 1/2: from a far endpoint (w = 1e30) a t that rounds to 1 would cancel
+                // the coordinates to garbage (w = 0). Mesa's clipper also starts at the nearer end.
                 let (inside, outside, d_in, d_out) =
                     if cur_in { (cur.index, next.index, d_cur, d_next) } else { (next.index, cur.index, d_next, d_cur) };
-                let t = d_in / (d_in - d_out);
-                let idx = verts.push_lerp(inside, outside, t);
+                let idx = if -d_out < d_in {
+                    verts.push_lerp(outside, inside, d_out / (d_out - d_in))
+                } else {
+                    verts.push_lerp(inside, outside, d_in / (d_in - d_out))
+                };
                 // Leaving the volume: the new vertex starts the edge along the plane (not a
                 // boundary). Entering: the new vertex starts the rest of the original edge.
                 let edge = if cur_in { false } else { cur.edge };
@@ -224,6 +239,38 @@ mod tests {
         let mut p = poly(3);
         clip_polygon(&mut v, &VIEW, &mut p, &mut s);
         assert!(p.is_empty());
+    }
+
+    #[test]
+    fn a_polygon_with_a_non_finite_vertex_is_dropped_whole() {
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            for k in 0..4 {
+                let mut c = [0.0f32, 0.5, 0.0, 1.0, 0.0];
+                c[k] = bad;
+                let mut v = verts(&[[-0.5, -0.5, 0.0, 1.0, 0.0], [0.5, -0.5, 0.0, 1.0, 0.0], c]);
+                let mut p = poly(3);
+                clip_polygon(&mut v, &VIEW, &mut p, &mut Vec::new());
+                assert!(p.is_empty(), "{bad} at {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_far_vertex_does_not_cancel_the_new_vertex() {
+        // a at w = 1e30 is inside; c pokes out of y >= -w by 0.47. The new vertex on c -> a must
+        // sit next to c (w near 1), not at a + (c - a) * 1 = (0, -1, -1, 0).
+        let a = [2.1e9f32, 0.0, 0.0, 1e30, 0.0];
+        let b = [0.3f32, 0.0, 0.0, 1.0, 0.0];
+        let c = [-0.2185f32, -1.0, -0.5, 0.529, 0.0];
+        let mut v = verts(&[a, b, c]);
+        let mut p = poly(3);
+        clip_polygon(&mut v, &VIEW, &mut p, &mut Vec::new());
+        assert_eq!(p.len(), 4);
+        for pv in p.iter().filter(|pv| pv.index >= 3) {
+            let n = v.vertex(pv.index);
+            assert!(n[3] > 0.5 && n[3] < 1.5, "{n:?}");
+            assert!((n[1] + n[3]).abs() < 1e-5, "{n:?}");
+        }
     }
 
     #[test]

@@ -294,11 +294,13 @@ pub fn process_vertices(setup: &DrawSetup, input: &VertexInput, cache: &mut Draw
     }
 
     // Point size attenuation (GL 1.4, section 3.3): 1 / sqrt(a + b d + c d²) with d = |z_eye|.
+    // As Mesa's fixed-function program (an RSQ, of the absolute value): a zero denominator
+    // gives an infinite factor and a NaN one NaN; the size clamp in raster.rs takes both.
     if let (Some(off), Some([a, b, c])) = (l.point_size, setup.point_attenuation) {
         for i in 0..n {
             let d = p_eye[i].z.abs();
             let q = a + b * d + c * d * d;
-            rows[i * l.stride + off] = if q > 0.0 { 1.0 / q.sqrt() } else { 1.0 };
+            rows[i * l.stride + off] = 1.0 / q.abs().sqrt();
         }
     }
 }

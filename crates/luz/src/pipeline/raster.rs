@@ -132,11 +132,19 @@ impl<T: Target + ?Sized> TileRaster<'_, '_, T> {
                 let stipple = self.rs.line_stipple;
                 ls.rasterize(tile, stipple, &mut c, &mut |x, y, _t| self.emit(it, x, y, z_offset));
             }
+            // A point's planes are constants (its vertex's values), so every fragment of the
+            // square has the same depth and colour, bit for bit: shade once, then only the
+            // per-fragment operations run per pixel. The pixels visited are the square's part
+            // inside this tile (already inside the framebuffer and scissor box).
             Shape::Square(r) => {
                 let r = r.intersect(&tile);
+                if r.is_empty() {
+                    return;
+                }
+                let (z, c) = shade_fragment(&self.rs.shade, it, r.x0, r.y0, z_offset);
                 for y in r.y0..r.y1 {
                     for x in r.x0..r.x1 {
-                        self.emit(it, x, y, z_offset);
+                        self.push_shaded(x, y, z, c);
                     }
                 }
             }
@@ -153,6 +161,11 @@ impl<T: Target + ?Sized> TileRaster<'_, '_, T> {
     #[inline]
     fn emit(&mut self, it: &[Plane], x: i32, y: i32, z_offset: f64) {
         let (z, c) = shade_fragment(&self.rs.shade, it, x, y, z_offset);
+        self.push_shaded(x, y, z, c);
+    }
+
+    #[inline]
+    fn push_shaded(&mut self, x: i32, y: i32, z: f32, c: [f32; 4]) {
         if !self.batch.push(x, y, z, c) {
             self.flush();
             self.batch.push(x, y, z, c);
@@ -344,7 +357,7 @@ impl Raster<'_, '_> {
         if let Some(off) = rs.draw.layout.point_size {
             size *= v[off];
         }
-        let size = size.clamp(rs.point_size_min.max(0.0), rs.point_size_max);
+        let size = clamp_point_size(size, rs.point_size_min, rs.point_size_max);
         let rect = luz_raster::point_rect(&w, size);
         if rect.is_empty() {
             return;
@@ -445,6 +458,30 @@ impl Raster<'_, '_> {
     }
 }
 
+/// The derived point size clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX] (GL 1.4 section 3.3) the
+/// way Mesa clamps it, with no ordering between the bounds asked for: a size not above the
+/// minimum is the minimum, else a size above the maximum is the maximum. So the minimum wins when
+/// it is above the maximum (legal state), and a NaN size becomes the minimum. The result is then
+/// capped at luz's largest point ([`crate::limits::MAX_POINT_SIZE`], what GL_POINT_SIZE_RANGE
+/// reports, as llvmpipe caps at its own); a NaN that remains (a NaN minimum) is rasterized as
+/// one pixel ([`luz_raster::point_size_pixels`]), as Mesa draws it. Never panics.
+pub(crate) fn clamp_point_size(size: f32, min: f32, max: f32) -> f32 {
+    let s = if size > min {
+        if size > max {
+            max
+        } else {
+            size
+        }
+    } else {
+        min
+    };
+    if s > crate::limits::MAX_POINT_SIZE {
+        crate::limits::MAX_POINT_SIZE
+    } else {
+        s
+    }
+}
+
 /// Rasterizes the primitives `mode` makes of the vertices `idx` (indices into `pv`).
 pub fn render(rs: &RenderSetup, fb: &mut Framebuffer, mode: PrimitiveMode, pv: &mut ProcessedVertices, idx: &[u32]) {
     if rs.clip_rect.is_empty() {
@@ -494,4 +531,27 @@ fn render_into(rs: &RenderSetup, fb: &mut Framebuffer, record: Option<&mut Selec
         }
     });
     r.finish_pass();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clamp_point_size;
+
+    #[test]
+    fn point_size_clamp_is_mesas_and_never_panics() {
+        // The sizes llvmpipe draws (measured): min 20 above max 5 keeps 20 for small sizes.
+        assert_eq!(clamp_point_size(10.0, 20.0, 5.0), 20.0);
+        assert_eq!(clamp_point_size(30.0, 20.0, 5.0), 5.0);
+        assert_eq!(clamp_point_size(3.0, 20.0, 5.0), 20.0);
+        // Above luz's range: capped at 255, whatever the bounds ask.
+        assert_eq!(clamp_point_size(1e30, 0.0, 255.0), 255.0);
+        assert_eq!(clamp_point_size(10.0, 300.0, 400.0), 255.0);
+        assert_eq!(clamp_point_size(f32::INFINITY, 0.0, f32::INFINITY), 255.0);
+        // NaN: a NaN size is the minimum; a NaN maximum lets the size through; a NaN minimum
+        // stays NaN (one pixel).
+        assert_eq!(clamp_point_size(f32::NAN, 0.0, 255.0), 0.0);
+        assert_eq!(clamp_point_size(10.0, 0.0, f32::NAN), 10.0);
+        assert!(clamp_point_size(10.0, f32::NAN, 255.0).is_nan());
+        assert_eq!(luz_raster::point_size_pixels(clamp_point_size(10.0, f32::NAN, 255.0)), 1);
+    }
 }

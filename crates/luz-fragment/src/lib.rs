@@ -82,6 +82,20 @@ impl FragmentBatch {
         self.len += 1;
         true
     }
+    /// Adds fragments (x, y), (x + 1, y), ... with one depth and colour, as many as fit (at
+    /// most `n`); returns how many were added. For spans of constant fragments (points).
+    pub fn push_run(&mut self, x: i32, y: i32, n: usize, z: f32, color: [f32; 4]) -> usize {
+        let start = self.len;
+        let k = n.min(BATCH - start);
+        for (i, px) in self.x[start..start + k].iter_mut().enumerate() {
+            *px = x.wrapping_add(i as i32);
+        }
+        self.y[start..start + k].fill(y);
+        self.z[start..start + k].fill(z);
+        self.color[start..start + k].fill(color);
+        self.len += k;
+        k
+    }
     pub fn is_full(&self) -> bool {
         self.len >= BATCH
     }

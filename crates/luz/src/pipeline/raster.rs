@@ -142,9 +142,14 @@ impl<T: Target + ?Sized> TileRaster<'_, '_, T> {
                     return;
                 }
                 let (z, c) = shade_fragment(&self.rs.shade, it, r.x0, r.y0, z_offset);
+                let width = (r.x1 - r.x0) as usize;
                 for y in r.y0..r.y1 {
-                    for x in r.x0..r.x1 {
-                        self.push_shaded(x, y, z, c);
+                    let mut done = 0;
+                    while done < width {
+                        if self.batch.is_full() {
+                            self.flush();
+                        }
+                        done += self.batch.push_run(r.x0 + done as i32, y, width - done, z, c);
                     }
                 }
             }

@@ -503,7 +503,9 @@ impl Context {
             let clip = self.draw_rect();
             let (fx, cols) = zoom_map(bx, 1.0, width, clip.x0, clip.x1);
             let (fy, rows) = zoom_map(by, 1.0, height, clip.y0, clip.y1);
-            self.draw_groups(fx, fy, &rows, &cols, |m, n| bits[m * width + n].then_some((z, color)));
+            self.draw_groups(fx, fy, &rows, &cols, |m, n| {
+                bits.get(m * width + n).copied().unwrap_or(false).then_some((z, color))
+            });
         }
         let p = &mut self.state.raster_pos.window;
         p[0] += xmove;
@@ -514,7 +516,9 @@ impl Context {
     // ---- fragments ----
 
     /// Draws transferred values as groups of a `w` x `h` image at window origin (ox, oy) with
-    /// the pixel zoom.
+    /// the pixel zoom. The work is bounded by the framebuffer and scissor box ([`zoom_map`]);
+    /// a value missing from `values` (a source buffer the read framebuffer lacks) makes no
+    /// fragment.
     fn draw_transferred(&mut self, ox: f64, oy: f64, w: usize, h: usize, values: Transferred) {
         let zoom = self.state.pixel_zoom;
         let clip = self.draw_rect();
@@ -535,11 +539,11 @@ impl Context {
                     }
                 }
                 let z = rp.window[2];
-                self.draw_groups(fx, fy, &rows, &cols, |m, n| Some((z, v[m * w + n])));
+                self.draw_groups(fx, fy, &rows, &cols, |m, n| v.get(m * w + n).map(|c| (z, *c)));
             }
             Transferred::Depth(v) => {
                 let color = rp.color.map(clamp01);
-                self.draw_groups(fx, fy, &rows, &cols, |m, n| Some((clamp01(v[m * w + n]), color)));
+                self.draw_groups(fx, fy, &rows, &cols, |m, n| v.get(m * w + n).map(|d| (clamp01(*d), color)));
             }
             Transferred::Stencil(v) => {
                 let write_mask = self.state.ops.stencil.write_mask as u8;
@@ -554,9 +558,10 @@ impl Context {
                         for (i, col) in cols.iter().enumerate() {
                             let Some(n) = col else { continue };
                             let x = (fx + i as i32) as usize;
-                            let p = &mut sb.data[y * width + x];
-                            let value = v[m * w + n] as u8;
-                            *p = (*p & !write_mask) | (value & write_mask);
+                            let (Some(p), Some(&value)) = (sb.data.get_mut(y * width + x), v.get(m * w + n)) else {
+                                continue;
+                            };
+                            *p = (*p & !write_mask) | (value as u8 & write_mask);
                         }
                     }
                 });

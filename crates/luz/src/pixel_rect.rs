@@ -331,14 +331,32 @@ impl Context {
         self.pixel_image_extent(w, h, PixelFormat::ColorIndex, PixelType::Bitmap)
     }
 
-    /// Unpacks a glBitmap image: one bool per pixel, row 0 at the bottom.
+    /// Unpacks a glBitmap image: one bool per pixel, row 0 at the bottom, straight from the
+    /// bits (one byte per pixel at most [`MAX_IMAGE_PIXELS`], no wider intermediate image).
+    /// Errors as [`Context::unpack_pixel_image`]; InvalidOperation when `data` is shorter than
+    /// the layout.
     pub fn unpack_bitmap(&self, w: i32, h: i32, data: &[u8]) -> GlResult<Vec<bool>> {
-        let img =
-            self.unpack_pixel_image(w, h, PixelFormat::ColorIndex, PixelType::Bitmap, data)?;
-        match img.data {
-            ImageData::ColorIndex(v) => Ok(v.into_iter().map(|b| b != 0).collect()),
-            _ => Err(GlError::InvalidOperation),
+        let (width, height) = checked_size(w, h)?;
+        if width == 0 || height == 0 {
+            return Ok(Vec::new());
         }
+        let store = self.state.pixel_store.unpack.for_2d();
+        let layout = ImageLayout::new(&store, PixelFormat::ColorIndex, PixelType::Bitmap, w, h, 1)?;
+        if data.len() < layout.end {
+            return Err(GlError::InvalidOperation);
+        }
+        let mut bits = Vec::new();
+        bits.try_reserve_exact(width * height).map_err(|_| GlError::OutOfMemory)?;
+        for y in 0..height {
+            let row = layout.row_start(y, 0);
+            for x in 0..width {
+                let bit = layout.bit_skip + x;
+                let shift = if store.lsb_first { bit % 8 } else { 7 - bit % 8 };
+                let byte = data.get(row + bit / 8).copied().unwrap_or(0);
+                bits.push((byte >> shift) & 1 != 0);
+            }
+        }
+        Ok(bits)
     }
 
     // ---- the commands ----

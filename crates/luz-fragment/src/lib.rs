@@ -103,3 +103,24 @@ impl FragmentBatch {
         self.len = 0;
     }
 }
+
+#[cfg(test)]
+mod batch_tests {
+    use super::*;
+
+    #[test]
+    fn push_run_fills_what_fits_in_order() {
+        let mut b = FragmentBatch::new();
+        assert!(b.push(7, 7, 0.25, [1.0; 4]));
+        // 100 asked, 63 fit after the one fragment already there.
+        assert_eq!(b.push_run(10, 3, 100, 0.5, [0.0, 1.0, 0.0, 1.0]), BATCH - 1);
+        assert!(b.is_full());
+        assert_eq!((b.x[0], b.x[1], b.x[BATCH - 1]), (7, 10, 10 + BATCH as i32 - 2));
+        assert!(b.y[1..].iter().all(|&y| y == 3) && b.z[1..].iter().all(|&z| z == 0.5));
+        assert_eq!(b.color[BATCH - 1], [0.0, 1.0, 0.0, 1.0]);
+        assert_eq!(b.push_run(0, 0, 5, 0.0, [0.0; 4]), 0);
+        b.clear();
+        assert_eq!(b.push_run(0, 0, 5, 0.0, [0.0; 4]), 5);
+        assert_eq!(b.len, 5);
+    }
+}

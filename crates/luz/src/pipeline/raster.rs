@@ -9,6 +9,12 @@
 //! points and lines always take the front colours; flat shading takes every colour of the
 //! primitive from its provoking vertex, chosen before clipping.
 //!
+//! Bounded work: every job is binned to the 64x64 tiles of the framebuffer ∩ scissor box and
+//! traversed only inside a tile (triangles by spans of the tile, lines by their visible
+//! columns, point squares by rows of the square ∩ tile), so the pixels visited per primitive
+//! are at most the clip rectangle's, whatever the viewport (clamped to MAX_VIEWPORT_DIMS), point
+//! size (capped at 255) or line width (capped at 255).
+//!
 //! In SELECT and FEEDBACK render modes ([`render_recorded`]) the primitives that survive
 //! clipping and culling go to [`crate::select`] with their window coordinates instead of being
 //! rasterized: filled polygons whole, polygons in LINE or POINT mode as their edges or vertices.

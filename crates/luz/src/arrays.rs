@@ -31,7 +31,7 @@ use crate::limits::MAX_TEXTURE_UNITS;
 use crate::pipeline::{process_vertices, ProcessedVertices};
 use crate::shared::lock;
 use crate::state::arrays::{ArrayKind, ArrayType, ClientArray};
-use crate::state::current::{CurrentAttribs, VertexInput};
+use crate::state::current::{Column, CurrentAttribs, VertexInput};
 use crate::state::raster::PrimitiveMode;
 use luz_core::{gl, GlError, GlResult, Vec3, Vec4};
 use std::sync::{Arc, RwLock, RwLockReadGuard, RwLockWriteGuard};
@@ -269,30 +269,30 @@ pub struct FetchedVertices {
 }
 
 impl FetchedVertices {
-    /// Fills the columns no array gave with the current values.
+    /// Fills the columns no array gave with the current values (one value each: a constant
+    /// column costs nothing per vertex).
     pub fn complete(&mut self, cur: &CurrentAttribs) {
-        let n = self.input.len();
         let c = self.from_arrays;
         let inp = &mut self.input;
         if !c.normal {
-            inp.normal = vec![cur.normal; n];
+            inp.normal = Column::constant(cur.normal);
         }
         if !c.color {
-            inp.color = vec![cur.color; n];
+            inp.color = Column::constant(cur.color);
         }
         if !c.secondary_color {
-            inp.secondary_color = vec![cur.secondary_color; n];
+            inp.secondary_color = Column::constant(cur.secondary_color);
         }
         for u in 0..MAX_TEXTURE_UNITS {
             if !c.tex_coords[u] {
-                inp.tex_coords[u] = vec![cur.tex_coords[u]; n];
+                inp.tex_coords[u] = Column::constant(cur.tex_coords[u]);
             }
         }
         if !c.fog_coord {
-            inp.fog_coord = vec![cur.fog_coord; n];
+            inp.fog_coord = Column::constant(cur.fog_coord);
         }
         if !c.edge_flag {
-            inp.edge_flag = vec![cur.edge_flag; n];
+            inp.edge_flag = Column::constant(cur.edge_flag);
         }
     }
 }
@@ -599,30 +599,30 @@ impl Context {
             f.input.position = p.into_iter().map(v4).collect();
         }
         if let Some(n) = read(ArrayKind::Normal, true, ZERO_W1)? {
-            f.input.normal = n.into_iter().map(v3).collect();
+            f.input.normal = Column::per_vertex(n.into_iter().map(v3).collect());
             f.from_arrays.normal = true;
         }
         if let Some(c) = read(ArrayKind::Color, true, ZERO_W1)? {
-            f.input.color = c.into_iter().map(v4).collect();
+            f.input.color = Column::per_vertex(c.into_iter().map(v4).collect());
             f.from_arrays.color = true;
         }
         let sec_default = [0.0, 0.0, 0.0, self.state.current.secondary_color.w];
         if let Some(c) = read(ArrayKind::SecondaryColor, true, sec_default)? {
-            f.input.secondary_color = c.into_iter().map(v4).collect();
+            f.input.secondary_color = Column::per_vertex(c.into_iter().map(v4).collect());
             f.from_arrays.secondary_color = true;
         }
         for u in 0..MAX_TEXTURE_UNITS {
             if let Some(t) = read(ArrayKind::TexCoord(u), false, ZERO_W1)? {
-                f.input.tex_coords[u] = t.into_iter().map(v4).collect();
+                f.input.tex_coords[u] = Column::per_vertex(t.into_iter().map(v4).collect());
                 f.from_arrays.tex_coords[u] = true;
             }
         }
         if let Some(fc) = read(ArrayKind::FogCoord, false, ZERO_W1)? {
-            f.input.fog_coord = fc.into_iter().map(|v| v[0]).collect();
+            f.input.fog_coord = Column::per_vertex(fc.into_iter().map(|v| v[0]).collect());
             f.from_arrays.fog_coord = true;
         }
         if let Some(e) = read(ArrayKind::EdgeFlag, false, ZERO_W1)? {
-            f.input.edge_flag = e.into_iter().map(|v| v[0] != 0.0).collect();
+            f.input.edge_flag = Column::per_vertex(e.into_iter().map(|v| v[0] != 0.0).collect());
             f.from_arrays.edge_flag = true;
         }
         Ok(f)
@@ -838,14 +838,14 @@ impl Context {
         rows: Option<&[u32]>,
     ) -> GlResult {
         let Some(rows) = rows else {
-            return self.draw_vertices(mode, input, ProcessedVertices::default());
+            return self.draw_vertices(mode, input, &mut ProcessedVertices::default());
         };
         if self.fb.is_none() {
             return Ok(());
         }
         let setup = self.draw_setup(true);
         let mut pv = ProcessedVertices::default();
-        process_vertices(&setup, input, &mut self.cache, &mut pv);
+        process_vertices(&setup, input, &mut self.cache, &mut pv)?;
         self.render_processed(&setup, mode, &mut pv, rows);
         Ok(())
     }
@@ -1207,7 +1207,7 @@ mod tests {
             let f = c.fetch(&m, &[(0, 1)]).unwrap();
             assert_eq!(f.input.position, vec![Vec4::new(1.0, 2.0, 0.0, 1.0)]);
             assert_eq!(
-                f.input.color,
+                f.input.color.to_vec(f.input.len()),
                 vec![Vec4::new(want[0], want[1], want[2], 1.0)],
                 "{ty:?}"
             );
@@ -1281,9 +1281,9 @@ mod tests {
             f.input.position,
             vec![Vec4::new(3.0, 4.0, 0.0, 1.0), Vec4::new(5.0, 6.0, 0.0, 1.0)]
         );
-        assert_eq!(f.input.edge_flag, vec![false, true]);
+        assert_eq!(f.input.edge_flag.to_vec(f.input.len()), vec![false, true]);
         assert_eq!(
-            f.input.tex_coords[1],
+            f.input.tex_coords[1].to_vec(f.input.len()),
             vec![
                 Vec4::new(0.25, 0.0, 0.0, 1.0),
                 Vec4::new(0.125, 0.0, 0.0, 1.0)
@@ -1291,15 +1291,15 @@ mod tests {
         );
         let third = 1.0 / 255.0;
         assert_eq!(
-            f.input.normal,
+            f.input.normal.to_vec(f.input.len()),
             vec![Vec3::new(third, third, 1.0), Vec3::new(third, 1.0, third)]
         );
         // Disabled arrays take the current values.
         c.color(Vec4::new(0.1, 0.2, 0.3, 0.4)).unwrap();
         f.complete(&c.state.current);
-        assert_eq!(f.input.color, vec![Vec4::new(0.1, 0.2, 0.3, 0.4); 2]);
+        assert_eq!(f.input.color.to_vec(f.input.len()), vec![Vec4::new(0.1, 0.2, 0.3, 0.4); 2]);
         assert_eq!(
-            f.input.tex_coords[0],
+            f.input.tex_coords[0].to_vec(f.input.len()),
             vec![Vec4::new(0.0, 0.0, 0.0, 1.0); 2]
         );
         // Reads cover (n - 1)·stride + element size bytes exactly: 32 bytes hold three
@@ -1385,9 +1385,9 @@ mod tests {
                 &[(1, 1)],
             )
             .unwrap();
-        assert_eq!(f.input.tex_coords[0], vec![Vec4::new(12.0, 13.0, 0.0, 1.0)]);
-        assert_eq!(f.input.color, vec![Vec4::new(14.0, 15.0, 16.0, 17.0)]);
-        assert_eq!(f.input.normal, vec![Vec3::new(18.0, 19.0, 20.0)]);
+        assert_eq!(f.input.tex_coords[0].to_vec(f.input.len()), vec![Vec4::new(12.0, 13.0, 0.0, 1.0)]);
+        assert_eq!(f.input.color.to_vec(f.input.len()), vec![Vec4::new(14.0, 15.0, 16.0, 17.0)]);
+        assert_eq!(f.input.normal.to_vec(f.input.len()), vec![Vec3::new(18.0, 19.0, 20.0)]);
         assert_eq!(f.input.position, vec![Vec4::new(21.0, 22.0, 23.0, 1.0)]);
         // C4UB_V2F with a stride of 16: ubyte colour then two floats at offset 4.
         let mut mem = vec![255u8, 0, 51, 255];
@@ -1408,7 +1408,7 @@ mod tests {
                 &[(0, 1)],
             )
             .unwrap();
-        assert_eq!(f.input.color, vec![Vec4::new(1.0, 0.0, 0.2, 1.0)]);
+        assert_eq!(f.input.color.to_vec(f.input.len()), vec![Vec4::new(1.0, 0.0, 0.2, 1.0)]);
         assert_eq!(f.input.position, vec![Vec4::new(7.0, 8.0, 0.0, 1.0)]);
         // Element sizes of every format (the default stride).
         let sizes: Vec<usize> = [

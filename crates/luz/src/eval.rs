@@ -621,9 +621,9 @@ mod tests {
         c.eval_coord1(3.0).unwrap();
         let i = input(&c);
         assert_eq!(i.position, vec![Vec4::new(1.5, 1.0, 0.0, 1.0)]);
-        assert_eq!(i.color, vec![Vec4::new(0.5, 0.0, 0.5, 0.5)]);
-        assert_eq!(i.tex_coords[0], vec![Vec4::new(0.5, 0.75, 0.0, 1.0)], "the highest texture map wins");
-        assert_eq!(i.normal, vec![before.normal], "no normal map: the current normal");
+        assert_eq!(i.color.to_vec(i.len()), vec![Vec4::new(0.5, 0.0, 0.5, 0.5)]);
+        assert_eq!(i.tex_coords[0].to_vec(i.len()), vec![Vec4::new(0.5, 0.75, 0.0, 1.0)], "the highest texture map wins");
+        assert_eq!(i.normal.to_vec(i.len()), vec![before.normal], "no normal map: the current normal");
         assert_eq!(c.state.current, before);
         c.end().unwrap();
     }
@@ -644,7 +644,7 @@ mod tests {
         c.eval_point2(2, 1).unwrap();
         let i = input(&c);
         assert_eq!(i.position, vec![Vec4::new(0.25, 0.5, 0.0, 1.0), Vec4::new(1.0, 1.0, 2.0, 2.0)]);
-        assert_eq!(i.normal, vec![Vec3::new(0.0, 0.0, 1.0); 2]);
+        assert_eq!(i.normal.to_vec(i.len()), vec![Vec3::new(0.0, 0.0, 1.0); 2]);
         c.end().unwrap();
     }
 

@@ -2,16 +2,31 @@
 //! 2.6-2.7), and glRect (2.10).
 //!
 //! In: typed values from the C boundary (already converted to float by table 2.9). Out: the
-//! current attributes, and at glEnd one draw of the vertices collected.
+//! current attributes, and the draws of the vertices collected.
 //! Invariants: only the commands the spec allows between glBegin and glEnd are accepted there;
-//! the others return GL_INVALID_OPERATION from their own methods.
+//! the others return GL_INVALID_OPERATION from their own methods. The vertices of points,
+//! independent lines, triangles and quads are drawn every [`BATCH_VERTICES`] vertices (a
+//! multiple of 1, 2, 3 and 4, so no primitive is split and each is drawn as it would be at
+//! glEnd: these primitives share no vertex and restart the line stipple); the other primitive
+//! types are collected whole until glEnd, in columns that cost per vertex only the attributes
+//! that vary. A vertex that finds no memory is GL_OUT_OF_MEMORY and is not added.
 
 use crate::context::{Context, Immediate};
-use crate::pipeline::{process_vertices, ProcessedVertices};
+use crate::alloc;
+use crate::pipeline::{process_range, process_vertices, ProcessedVertices};
 use crate::state::current::VertexInput;
 use crate::state::raster::PrimitiveMode;
 use luz_core::{Face, GlError, GlResult, Vec3, Vec4};
 use luz_vertex::MaterialParam;
+
+/// How many vertices of a primitive whose primitives share no vertex are drawn at once.
+pub const BATCH_VERTICES: usize = 12 * 4096;
+
+/// Whether `mode` makes primitives that share no vertex and no line stipple, so that any
+/// multiple of its vertex count can be drawn on its own with the same result.
+fn independent(mode: PrimitiveMode) -> bool {
+    matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::Triangles | PrimitiveMode::Quads)
+}
 
 impl Context {
     /// glBegin.
@@ -25,8 +40,9 @@ impl Context {
 
     /// glEnd: draws what glBegin started.
     pub fn end(&mut self) -> GlResult {
-        let Some(imm) = self.immediate.take() else { return Err(GlError::InvalidOperation) };
-        let r = self.draw_vertices(imm.mode, &imm.input, imm.processed);
+        let Some(mut imm) = self.immediate.take() else { return Err(GlError::InvalidOperation) };
+        let r = self.draw_vertices(imm.mode, &imm.input, &mut imm.processed);
+        imm.input.clear();
         self.cache_input = imm.input;
         r
     }
@@ -35,10 +51,24 @@ impl Context {
     /// ignores it too).
     #[inline]
     pub fn vertex(&mut self, p_obj: Vec4) -> GlResult {
-        if let Some(imm) = self.immediate.as_mut() {
-            imm.input.push(p_obj, &self.state.current);
+        let Some(imm) = self.immediate.as_mut() else { return Ok(()) };
+        imm.input.push(p_obj, &self.state.current)?;
+        if independent(imm.mode) && imm.input.len() + imm.processed.edge.len() >= BATCH_VERTICES {
+            return self.draw_batch();
         }
         Ok(())
+    }
+
+    /// Draws the vertices collected so far between glBegin and glEnd, which end whole
+    /// primitives of an [`independent`] type, and starts over with none.
+    fn draw_batch(&mut self) -> GlResult {
+        let Some(mut imm) = self.immediate.take() else { return Ok(()) };
+        let r = self.draw_vertices(imm.mode, &imm.input, &mut imm.processed);
+        imm.input.clear();
+        imm.processed.verts.data.clear();
+        imm.processed.edge.clear();
+        self.immediate = Some(imm);
+        r
     }
 
     /// glColor.
@@ -99,7 +129,7 @@ impl Context {
             let setup = self.draw_setup(true);
             let imm = self.immediate.as_mut().expect("checked above");
             if !imm.input.is_empty() {
-                process_vertices(&setup, &imm.input, &mut self.cache, &mut imm.processed);
+                process_vertices(&setup, &imm.input, &mut self.cache, &mut imm.processed)?;
                 imm.input.clear();
             }
         }
@@ -115,16 +145,34 @@ impl Context {
         self.end()
     }
 
-    /// Draws `input` (whose first vertices may already be in `processed`).
-    pub(crate) fn draw_vertices(&mut self, mode: PrimitiveMode, input: &VertexInput, mut processed: ProcessedVertices) -> GlResult {
+    /// Draws `input` (whose first vertices may already be in `processed`, which the draw
+    /// leaves changed). Without vertices already processed, an [`independent`] primitive type
+    /// goes through the vertex stage and rasterization [`BATCH_VERTICES`] at a time.
+    pub(crate) fn draw_vertices(&mut self, mode: PrimitiveMode, input: &VertexInput, processed: &mut ProcessedVertices) -> GlResult {
         if self.fb.is_none() {
             return Ok(());
         }
         let setup = self.draw_setup(true);
-        process_vertices(&setup, input, &mut self.cache, &mut processed);
-        let n = processed.edge.len() as u32;
-        let idx: Vec<u32> = (0..n).collect();
-        self.render_processed(&setup, mode, &mut processed, &idx);
+        let n = input.len();
+        if independent(mode) && processed.edge.is_empty() {
+            let idx: Vec<u32> = (0..n.min(BATCH_VERTICES) as u32).collect();
+            let mut start = 0;
+            while start < n {
+                let end = (start + BATCH_VERTICES).min(n);
+                processed.verts.data.clear();
+                processed.edge.clear();
+                process_range(&setup, input, start..end, &mut self.cache, processed)?;
+                self.render_processed(&setup, mode, processed, &idx[..end - start]);
+                start = end;
+            }
+            return Ok(());
+        }
+        process_vertices(&setup, input, &mut self.cache, processed)?;
+        let total = processed.edge.len();
+        let mut idx: Vec<u32> = Vec::new();
+        alloc::reserve(&mut idx, total)?;
+        idx.extend(0..total as u32);
+        self.render_processed(&setup, mode, processed, &idx);
         Ok(())
     }
 }

@@ -16,6 +16,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod alloc;
 pub mod arrays;
 pub mod attrib;
 pub mod buffer;

@@ -54,9 +54,9 @@ impl Context {
         let st = &self.state;
         let setup = DrawSetup::new(st, false);
         let mut input = VertexInput::default();
-        input.push(p_obj, &st.current);
+        input.push(p_obj, &st.current)?;
         let mut out = ProcessedVertices::default();
-        process_vertices(&setup, &input, &mut self.cache, &mut out);
+        process_vertices(&setup, &input, &mut self.cache, &mut out)?;
         let l = &setup.layout;
         let row = out.verts.vertex(0);
 
@@ -301,9 +301,9 @@ mod tests {
         // The same as the draw path gives a vertex there.
         let setup = DrawSetup::new(&c.state, false);
         let mut input = VertexInput::default();
-        input.push(Vec4::new(0.0, 0.0, 0.0, 1.0), &c.state.current);
+        input.push(Vec4::new(0.0, 0.0, 0.0, 1.0), &c.state.current).unwrap();
         let mut out = ProcessedVertices::default();
-        process_vertices(&setup, &input, &mut c.cache, &mut out);
+        process_vertices(&setup, &input, &mut c.cache, &mut out).unwrap();
         assert_eq!(rp.color, slot4(out.verts.vertex(0), setup.layout.front_primary));
 
         // Colour material follows the current colour: diffuse 0.5 · 0.5 + ambient 0.5 · 0.2.

@@ -2,7 +2,7 @@
 //!
 //! 1. [`DrawSetup::new`] digests the state once per draw: the matrices, the lighting setup, the
 //!    texture units in use, and the [`Layout`] of the values each vertex carries.
-//! 2. [`process_vertices`] runs the vertex stage over a batch (section 2.10-2.14): transform,
+//! 2. [`process_vertices`] runs the vertex stage in batches (section 2.10-2.14): transform,
 //!    normals, lighting, texture coordinates, fog coordinate, user clip distances.
 //! 3. [`render`] assembles primitives ([`assembly`]), decides facing, culls, clips ([`clip`]),
 //!    maps to window coordinates and rasterizes ([`raster`]), and shades fragments ([`shade`])
@@ -16,11 +16,13 @@ pub mod clip;
 pub mod raster;
 pub mod shade;
 
+use crate::alloc;
 use crate::limits::{MAX_CLIP_PLANES, MAX_TEXTURE_UNITS};
 use crate::state::current::VertexInput;
 use crate::state::{FogCoordSource, State};
 use clip::ClipVerts;
-use luz_core::{Mat4, Vec3, Vec4};
+use luz_core::{GlError, GlResult, Mat4, Vec3, Vec4};
+use std::ops::Range;
 use luz_vertex::{LightingSetup, LitColors, TexGenMode, TexGenState};
 
 /// Where each value sits in a processed vertex (offsets in floats).
@@ -183,42 +185,80 @@ pub struct ProcessedVertices {
     pub edge: Vec<bool>,
 }
 
-/// Scratch space reused between draws.
+/// Scratch space reused between draws: the eye-space values and lit colours of one batch, and
+/// the batch's values of the constant input columns.
 #[derive(Default)]
 pub struct DrawCache {
     pub p_eye: Vec<Vec4>,
     pub n_eye: Vec<Vec3>,
     pub lit: Vec<LitColors>,
     pub tex: Vec<Vec4>,
+    pub normal_in: Vec<Vec3>,
+    pub color_in: Vec<Vec4>,
+    pub tex_in: Vec<Vec4>,
 }
 
-/// The vertex stage over `input`, appended to `out`.
-pub fn process_vertices(setup: &DrawSetup, input: &VertexInput, cache: &mut DrawCache, out: &mut ProcessedVertices) {
-    let n = input.len();
+/// The most vertices the vertex stage works on at once (its scratch space is this long).
+const BATCH: usize = 1024;
+
+/// The vertex stage over all of `input`, appended to `out`.
+pub fn process_vertices(setup: &DrawSetup, input: &VertexInput, cache: &mut DrawCache, out: &mut ProcessedVertices) -> GlResult {
+    process_range(setup, input, 0..input.len(), cache, out)
+}
+
+/// The vertex stage over vertices `range` of `input`, appended to `out` in batches of
+/// [`BATCH`]; GL_OUT_OF_MEMORY (and `out` unchanged) when there is no room for the result.
+pub fn process_range(
+    setup: &DrawSetup,
+    input: &VertexInput,
+    range: Range<usize>,
+    cache: &mut DrawCache,
+    out: &mut ProcessedVertices,
+) -> GlResult {
     let l = &setup.layout;
     if out.verts.stride != l.stride {
         out.verts = ClipVerts::new(l.stride);
         out.edge.clear();
     }
+    let n = range.len();
+    let floats = n.checked_mul(l.stride).ok_or(GlError::OutOfMemory)?;
+    alloc::reserve(&mut out.verts.data, floats)?;
+    alloc::reserve(&mut out.edge, n)?;
     let base = out.verts.data.len();
-    out.verts.data.resize(base + n * l.stride, 0.0);
-    out.edge.extend_from_slice(&input.edge_flag);
-    let rows = &mut out.verts.data[base..];
+    out.verts.data.resize(base + floats, 0.0);
+    out.edge.extend(range.clone().map(|i| input.edge_flag[i]));
+    let mut start = range.start;
+    while start < range.end {
+        let end = (start + BATCH).min(range.end);
+        let row0 = base + (start - range.start) * l.stride;
+        let rows = &mut out.verts.data[row0..row0 + (end - start) * l.stride];
+        process_batch(setup, input, start..end, cache, rows);
+        start = end;
+    }
+    Ok(())
+}
+
+/// The vertex stage over vertices `range` of `input` (at most [`BATCH`]), into `rows` (one
+/// row of the layout's stride per vertex).
+fn process_batch(setup: &DrawSetup, input: &VertexInput, range: Range<usize>, cache: &mut DrawCache, rows: &mut [f32]) {
+    let n = range.len();
+    let l = &setup.layout;
+    let DrawCache { p_eye, n_eye, lit, tex, normal_in, color_in, tex_in } = cache;
+    let position = &input.position[range.clone()];
 
     // Positions.
-    for (i, p) in input.position.iter().enumerate() {
+    for (i, p) in position.iter().enumerate() {
         let c = setup.clip_from_object.transform(*p);
         rows[i * l.stride..i * l.stride + 4].copy_from_slice(&c.to_array());
     }
-    let p_eye = &mut cache.p_eye;
     p_eye.clear();
     if setup.needs_eye {
-        p_eye.extend(input.position.iter().map(|p| setup.eye_from_object.transform(*p)));
+        p_eye.extend(position.iter().map(|p| setup.eye_from_object.transform(*p)));
     }
-    let n_eye = &mut cache.n_eye;
     n_eye.clear();
     if setup.needs_normals {
-        n_eye.extend(input.normal.iter().map(|n| {
+        let normals = input.normal.slice(range.clone(), normal_in);
+        n_eye.extend(normals.iter().map(|n| {
             let v = setup.normal_from_object.transform_dir(*n);
             if setup.normalize {
                 v.normalize()
@@ -238,10 +278,11 @@ pub fn process_vertices(setup: &DrawSetup, input: &VertexInput, cache: &mut Draw
     // Colours.
     match &setup.lighting {
         Some(ls) => {
-            cache.lit.clear();
-            cache.lit.resize(n, LitColors::unlit(Vec4::ZERO));
-            luz_vertex::light_vertices(ls, p_eye, n_eye, &input.color, &mut cache.lit);
-            for (i, c) in cache.lit.iter().enumerate() {
+            let colors = input.color.slice(range.clone(), color_in);
+            lit.clear();
+            lit.resize(n, LitColors::unlit(Vec4::ZERO));
+            luz_vertex::light_vertices(ls, p_eye, n_eye, colors, lit);
+            for (i, c) in lit.iter().enumerate() {
                 let r = &mut rows[i * l.stride..(i + 1) * l.stride];
                 r[l.front_primary..l.front_primary + 4].copy_from_slice(&c.front_primary.to_array());
                 r[l.front_secondary..l.front_secondary + 4].copy_from_slice(&c.front_secondary.to_array());
@@ -253,11 +294,11 @@ pub fn process_vertices(setup: &DrawSetup, input: &VertexInput, cache: &mut Draw
         }
         None => {
             // Section 2.14.6: colours are clamped to [0, 1] whether or not they were lit.
-            for i in 0..n {
+            for (i, v) in range.clone().enumerate() {
                 let r = &mut rows[i * l.stride..(i + 1) * l.stride];
-                r[l.front_primary..l.front_primary + 4].copy_from_slice(&input.color[i].clamp01().to_array());
+                r[l.front_primary..l.front_primary + 4].copy_from_slice(&input.color[v].clamp01().to_array());
                 r[l.front_secondary..l.front_secondary + 4]
-                    .copy_from_slice(&input.secondary_color[i].clamp01().to_array());
+                    .copy_from_slice(&input.secondary_color[v].clamp01().to_array());
             }
         }
     }
@@ -265,12 +306,12 @@ pub fn process_vertices(setup: &DrawSetup, input: &VertexInput, cache: &mut Draw
     // Texture coordinates: generation, then the texture matrix (section 2.11.4).
     for u in 0..MAX_TEXTURE_UNITS {
         let Some(off) = l.tex[u] else { continue };
-        let tex = &mut cache.tex;
         tex.clear();
-        tex.extend_from_slice(&input.tex_coords[u]);
+        tex.extend_from_slice(input.tex_coords[u].slice(range.clone(), tex_in));
         if let Some(g) = &setup.texgen[u] {
-            let current = tex.clone();
-            luz_vertex::generate_tex_coords(g, &input.position, p_eye, n_eye, &current, tex);
+            tex_in.clear();
+            tex_in.extend_from_slice(tex);
+            luz_vertex::generate_tex_coords(g, position, p_eye, n_eye, tex_in, tex);
         }
         if let Some(m) = &setup.tex_matrix[u] {
             for t in tex.iter_mut() {
@@ -285,9 +326,9 @@ pub fn process_vertices(setup: &DrawSetup, input: &VertexInput, cache: &mut Draw
     // Fog coordinate (section 3.10): the glFogCoord value, or the eye-space distance, which
     // luz approximates by |z_eye| as Mesa does.
     if let (Some(off), Some(src)) = (l.fog, setup.fog_source) {
-        for i in 0..n {
+        for (i, v) in range.clone().enumerate() {
             rows[i * l.stride + off] = match src {
-                FogCoordSource::FogCoordinate => input.fog_coord[i],
+                FogCoordSource::FogCoordinate => input.fog_coord[v],
                 FogCoordSource::FragmentDepth => p_eye[i].z.abs(),
             };
         }

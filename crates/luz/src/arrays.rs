@@ -28,6 +28,7 @@
 use crate::buffer::{Buffer, BufferAccess, BufferTarget, BufferUsage, MAX_BUFFER_SIZE};
 use crate::context::Context;
 use crate::limits::MAX_TEXTURE_UNITS;
+use crate::list::Command;
 use crate::pipeline::{process_vertices, ProcessedVertices};
 use crate::shared::lock;
 use crate::state::arrays::{ArrayKind, ArrayType, ClientArray};
@@ -892,16 +893,16 @@ impl Context {
         for u in 0..MAX_TEXTURE_UNITS {
             if c.tex_coords[u] {
                 let t = inp.tex_coords[u][0];
-                self.submit(move |ctx| ctx.tex_coord(u, t));
+                self.submit_command(Command::TexCoord(u, t));
             }
         }
         if c.normal {
             let n = inp.normal[0];
-            self.submit(move |ctx| ctx.normal(n));
+            self.submit_command(Command::Normal(n));
         }
         if c.color {
             let col = inp.color[0];
-            self.submit(move |ctx| ctx.color(col));
+            self.submit_command(Command::Color(col));
         }
         if c.secondary_color {
             let s = inp.secondary_color[0].xyz();
@@ -915,7 +916,7 @@ impl Context {
             self.submit(move |ctx| ctx.index(x));
         }
         if let Some(&p) = inp.position.first() {
-            self.submit(move |ctx| ctx.vertex(p));
+            self.submit_command(Command::Vertex(p));
         }
         Ok(())
     }

@@ -5,7 +5,7 @@
 //! and answers to queries. Invariants: a method that returns an error changed nothing; the first
 //! error sticks until [`Context::take_error`] (glGetError) reads it (section 2.5).
 
-use crate::list::{DisplayList, ListBuilder, ListCommand, ListMode};
+use crate::list::{Command, DisplayList, Entry, ListBuilder, ListCommand, ListMode};
 use crate::pipeline::DrawCache;
 use crate::shared::{lock, Shared};
 use crate::state::current::VertexInput;
@@ -265,20 +265,26 @@ impl Context {
     where
         F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
     {
-        match self.list.as_ref().map(|b| b.mode) {
-            None => {
-                let r = f(self);
-                self.record(r);
-            }
-            Some(mode) => {
-                if mode == ListMode::CompileAndExecute {
-                    let r = f(self);
-                    self.record(r);
-                }
-                if let Some(b) = self.list.as_mut() {
-                    b.list.commands.push(Box::new(f));
-                }
-            }
+        if self.executes_now() {
+            let r = f(self);
+            self.record(r);
+        }
+        if self.list.is_some() {
+            self.compile_only(Box::new(f));
+        }
+    }
+
+    /// Runs or compiles one of the commands lists store inline (vertex data), as glNewList's
+    /// mode says (section 5.4).
+    #[inline]
+    pub fn submit_command(&mut self, c: Command) {
+        if self.executes_now() {
+            let r = c.run(self);
+            self.record(r);
+        }
+        if let Some(b) = self.list.as_mut() {
+            let r = b.list.push_command(c);
+            self.record(r);
         }
     }
 
@@ -288,10 +294,12 @@ impl Context {
     }
 
     /// Stores a command in the list being compiled (for commands whose compiled form differs
-    /// from their immediate form, such as array draws, which compile the data they read).
+    /// from their immediate form, such as array draws, which compile the data they read). No
+    /// room for it is GL_OUT_OF_MEMORY, and the command is not stored.
     pub fn compile_only(&mut self, cmd: ListCommand) {
         if let Some(b) = self.list.as_mut() {
-            b.list.commands.push(cmd);
+            let r = b.list.push_closure(cmd);
+            self.record(r);
         }
     }
 
@@ -332,13 +340,16 @@ impl Context {
         let list = lock(&self.shared.lists).get(name).cloned();
         let Some(list) = list else { return Ok(()) };
         self.call_depth += 1;
-        for c in &list.commands {
-            // A list executed while compiling another one runs its commands through `submit`
-            // semantics: glCallList inside glNewList(GL_COMPILE) is itself compiled, so here we
-            // only get called when executing.
-            let r = c(self);
+        // A list executed while compiling another one runs its commands through `submit`
+        // semantics: glCallList inside glNewList(GL_COMPILE) is itself compiled, so here we
+        // only get called when executing.
+        list.for_each(|e| {
+            let r = match e {
+                Entry::Command(c) => c.run(self),
+                Entry::Closure(f) => f(self),
+            };
             self.record(r);
-        }
+        });
         self.call_depth -= 1;
         Ok(())
     }

@@ -3,6 +3,7 @@
 //! glFogCoord, glEdgeFlag, glIndex and glRect. All are compiled into display lists.
 
 use crate::convert::Component;
+use luz::list::Command;
 use luz::state::raster::PrimitiveMode;
 use luz::Context;
 use luz_core::{gl, GlError, Vec3, Vec4};
@@ -10,7 +11,7 @@ use luz_core::{gl, GlError, Vec3, Vec4};
 #[no_mangle]
 pub extern "C" fn glBegin(mode: u32) {
     match PrimitiveMode::from_gl(mode) {
-        Some(m) => crate::cmd(move |c| c.begin(m)),
+        Some(m) => crate::with_ctx(|c| c.engine.submit_command(Command::Begin(m))),
         // A display list keeps GL_INVALID_ENUM and records it each time it is called, even
         // between glBegin and glEnd, as Mesa's compiled glBegin does (piglit
         // gl-1.0-dlist-beginend). Not compiling, the error is recorded now.
@@ -23,17 +24,17 @@ pub extern "C" fn glBegin(mode: u32) {
 
 #[no_mangle]
 pub extern "C" fn glEnd() {
-    crate::cmd(|c| c.end());
+    crate::with_ctx(|c| c.engine.submit_command(Command::End));
 }
 
 macro_rules! vertex_forms {
     ($t:ty: $n2:ident $n3:ident $n4:ident $v2:ident $v3:ident $v4:ident) => {
-        attr!($n2, (x: $t, y: $t) => move |c: &mut Context| c.vertex(Vec4::new(x.num(), y.num(), 0.0, 1.0)));
-        attr!($n3, (x: $t, y: $t, z: $t) => move |c: &mut Context| c.vertex(Vec4::new(x.num(), y.num(), z.num(), 1.0)));
-        attr!($n4, (x: $t, y: $t, z: $t, w: $t) => move |c: &mut Context| c.vertex(Vec4::new(x.num(), y.num(), z.num(), w.num())));
-        attrv!($v2, $t, 2 => |v: [$t; 2]| move |c: &mut Context| c.vertex(Vec4::new(v[0].num(), v[1].num(), 0.0, 1.0)));
-        attrv!($v3, $t, 3 => |v: [$t; 3]| move |c: &mut Context| c.vertex(Vec4::new(v[0].num(), v[1].num(), v[2].num(), 1.0)));
-        attrv!($v4, $t, 4 => |v: [$t; 4]| move |c: &mut Context| c.vertex(Vec4::new(v[0].num(), v[1].num(), v[2].num(), v[3].num())));
+        command!($n2, (x: $t, y: $t) => Command::Vertex(Vec4::new(x.num(), y.num(), 0.0, 1.0)));
+        command!($n3, (x: $t, y: $t, z: $t) => Command::Vertex(Vec4::new(x.num(), y.num(), z.num(), 1.0)));
+        command!($n4, (x: $t, y: $t, z: $t, w: $t) => Command::Vertex(Vec4::new(x.num(), y.num(), z.num(), w.num())));
+        commandv!($v2, $t, 2 => |v: [$t; 2]| Command::Vertex(Vec4::new(v[0].num(), v[1].num(), 0.0, 1.0)));
+        commandv!($v3, $t, 3 => |v: [$t; 3]| Command::Vertex(Vec4::new(v[0].num(), v[1].num(), v[2].num(), 1.0)));
+        commandv!($v4, $t, 4 => |v: [$t; 4]| Command::Vertex(Vec4::new(v[0].num(), v[1].num(), v[2].num(), v[3].num())));
     };
 }
 vertex_forms!(i16: glVertex2s glVertex3s glVertex4s glVertex2sv glVertex3sv glVertex4sv);
@@ -43,8 +44,8 @@ vertex_forms!(f64: glVertex2d glVertex3d glVertex4d glVertex2dv glVertex3dv glVe
 
 macro_rules! normal_forms {
     ($t:ty: $n:ident $v:ident) => {
-        attr!($n, (x: $t, y: $t, z: $t) => move |c: &mut Context| c.normal(Vec3::new(x.norm(), y.norm(), z.norm())));
-        attrv!($v, $t, 3 => |v: [$t; 3]| move |c: &mut Context| c.normal(Vec3::new(v[0].norm(), v[1].norm(), v[2].norm())));
+        command!($n, (x: $t, y: $t, z: $t) => Command::Normal(Vec3::new(x.norm(), y.norm(), z.norm())));
+        commandv!($v, $t, 3 => |v: [$t; 3]| Command::Normal(Vec3::new(v[0].norm(), v[1].norm(), v[2].norm())));
     };
 }
 normal_forms!(i8: glNormal3b glNormal3bv);
@@ -55,10 +56,10 @@ normal_forms!(f64: glNormal3d glNormal3dv);
 
 macro_rules! color_forms {
     ($t:ty: $n3:ident $n4:ident $v3:ident $v4:ident) => {
-        attr!($n3, (r: $t, g: $t, b: $t) => move |c: &mut Context| c.color(Vec4::new(r.norm(), g.norm(), b.norm(), 1.0)));
-        attr!($n4, (r: $t, g: $t, b: $t, a: $t) => move |c: &mut Context| c.color(Vec4::new(r.norm(), g.norm(), b.norm(), a.norm())));
-        attrv!($v3, $t, 3 => |v: [$t; 3]| move |c: &mut Context| c.color(Vec4::new(v[0].norm(), v[1].norm(), v[2].norm(), 1.0)));
-        attrv!($v4, $t, 4 => |v: [$t; 4]| move |c: &mut Context| c.color(Vec4::new(v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm())));
+        command!($n3, (r: $t, g: $t, b: $t) => Command::Color(Vec4::new(r.norm(), g.norm(), b.norm(), 1.0)));
+        command!($n4, (r: $t, g: $t, b: $t, a: $t) => Command::Color(Vec4::new(r.norm(), g.norm(), b.norm(), a.norm())));
+        commandv!($v3, $t, 3 => |v: [$t; 3]| Command::Color(Vec4::new(v[0].norm(), v[1].norm(), v[2].norm(), 1.0)));
+        commandv!($v4, $t, 4 => |v: [$t; 4]| Command::Color(Vec4::new(v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm())));
     };
 }
 color_forms!(i8: glColor3b glColor4b glColor3bv glColor4bv);
@@ -87,14 +88,14 @@ secondary_forms!(f64: glSecondaryColor3d glSecondaryColor3dv);
 
 macro_rules! texcoord_forms {
     ($t:ty: $n1:ident $n2:ident $n3:ident $n4:ident $v1:ident $v2:ident $v3:ident $v4:ident) => {
-        attr!($n1, (s: $t) => move |c: &mut Context| c.tex_coord(0, Vec4::new(s.num(), 0.0, 0.0, 1.0)));
-        attr!($n2, (s: $t, t: $t) => move |c: &mut Context| c.tex_coord(0, Vec4::new(s.num(), t.num(), 0.0, 1.0)));
-        attr!($n3, (s: $t, t: $t, r: $t) => move |c: &mut Context| c.tex_coord(0, Vec4::new(s.num(), t.num(), r.num(), 1.0)));
-        attr!($n4, (s: $t, t: $t, r: $t, q: $t) => move |c: &mut Context| c.tex_coord(0, Vec4::new(s.num(), t.num(), r.num(), q.num())));
-        attrv!($v1, $t, 1 => |v: [$t; 1]| move |c: &mut Context| c.tex_coord(0, Vec4::new(v[0].num(), 0.0, 0.0, 1.0)));
-        attrv!($v2, $t, 2 => |v: [$t; 2]| move |c: &mut Context| c.tex_coord(0, Vec4::new(v[0].num(), v[1].num(), 0.0, 1.0)));
-        attrv!($v3, $t, 3 => |v: [$t; 3]| move |c: &mut Context| c.tex_coord(0, Vec4::new(v[0].num(), v[1].num(), v[2].num(), 1.0)));
-        attrv!($v4, $t, 4 => |v: [$t; 4]| move |c: &mut Context| c.tex_coord(0, Vec4::new(v[0].num(), v[1].num(), v[2].num(), v[3].num())));
+        command!($n1, (s: $t) => Command::TexCoord(0, Vec4::new(s.num(), 0.0, 0.0, 1.0)));
+        command!($n2, (s: $t, t: $t) => Command::TexCoord(0, Vec4::new(s.num(), t.num(), 0.0, 1.0)));
+        command!($n3, (s: $t, t: $t, r: $t) => Command::TexCoord(0, Vec4::new(s.num(), t.num(), r.num(), 1.0)));
+        command!($n4, (s: $t, t: $t, r: $t, q: $t) => Command::TexCoord(0, Vec4::new(s.num(), t.num(), r.num(), q.num())));
+        commandv!($v1, $t, 1 => |v: [$t; 1]| Command::TexCoord(0, Vec4::new(v[0].num(), 0.0, 0.0, 1.0)));
+        commandv!($v2, $t, 2 => |v: [$t; 2]| Command::TexCoord(0, Vec4::new(v[0].num(), v[1].num(), 0.0, 1.0)));
+        commandv!($v3, $t, 3 => |v: [$t; 3]| Command::TexCoord(0, Vec4::new(v[0].num(), v[1].num(), v[2].num(), 1.0)));
+        commandv!($v4, $t, 4 => |v: [$t; 4]| Command::TexCoord(0, Vec4::new(v[0].num(), v[1].num(), v[2].num(), v[3].num())));
     };
 }
 texcoord_forms!(i16: glTexCoord1s glTexCoord2s glTexCoord3s glTexCoord4s glTexCoord1sv glTexCoord2sv glTexCoord3sv glTexCoord4sv);
@@ -114,7 +115,7 @@ macro_rules! multitex {
         pub extern "C" fn $name(target: u32, $($a: $t),*) {
             let Some(u) = unit_of(target) else { return crate::error_in_primitive(GlError::InvalidEnum) };
             let t: Vec4 = $mk($($a.num()),*);
-            crate::cmd(move |c| c.tex_coord(u, t));
+            crate::with_ctx(|c| c.engine.submit_command(Command::TexCoord(u, t)));
         }
     };
 }
@@ -125,7 +126,7 @@ macro_rules! multitexv {
             let Some(u) = unit_of(target) else { return crate::error_in_primitive(GlError::InvalidEnum) };
             let Some(v) = (unsafe { crate::convert::read_array::<$t, $n>(v) }) else { return crate::error_in_primitive(GlError::InvalidValue) };
             let t: Vec4 = $mk(v.map(|x| x.num()));
-            crate::cmd(move |c| c.tex_coord(u, t));
+            crate::with_ctx(|c| c.engine.submit_command(Command::TexCoord(u, t)));
         }
     };
 }

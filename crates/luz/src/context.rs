@@ -58,6 +58,9 @@ pub(crate) struct Immediate {
     /// Vertices already run through the vertex stage (glMaterial inside glBegin/glEnd makes the
     /// vertices before it use the old material).
     pub processed: crate::pipeline::ProcessedVertices,
+    /// A vertex found no memory: the later ones of this primitive are GL_OUT_OF_MEMORY at once
+    /// (no retry of an allocation that just failed, once per call).
+    pub out_of_memory: bool,
 }
 
 pub struct Context {

@@ -9,7 +9,8 @@
 //! multiple of 1, 2, 3 and 4, so no primitive is split and each is drawn as it would be at
 //! glEnd: these primitives share no vertex and restart the line stipple); the other primitive
 //! types are collected whole until glEnd, in columns that cost per vertex only the attributes
-//! that vary. A vertex that finds no memory is GL_OUT_OF_MEMORY and is not added.
+//! that vary. A vertex that finds no memory is GL_OUT_OF_MEMORY and is not added, nor are the
+//! later vertices of that primitive.
 
 use crate::context::{Context, Immediate};
 use crate::alloc;
@@ -34,7 +35,7 @@ impl Context {
         self.outside_begin_end()?;
         let mut input = std::mem::take(&mut self.cache_input);
         input.clear();
-        self.immediate = Some(Immediate { mode, input, processed: ProcessedVertices::default() });
+        self.immediate = Some(Immediate { mode, input, processed: ProcessedVertices::default(), out_of_memory: false });
         Ok(())
     }
 
@@ -52,7 +53,13 @@ impl Context {
     #[inline]
     pub fn vertex(&mut self, p_obj: Vec4) -> GlResult {
         let Some(imm) = self.immediate.as_mut() else { return Ok(()) };
-        imm.input.push(p_obj, &self.state.current)?;
+        if imm.out_of_memory {
+            return Err(GlError::OutOfMemory);
+        }
+        if let Err(e) = imm.input.push(p_obj, &self.state.current) {
+            imm.out_of_memory = true;
+            return Err(e);
+        }
         if independent(imm.mode) && imm.input.len() + imm.processed.edge.len() >= BATCH_VERTICES {
             return self.draw_batch();
         }

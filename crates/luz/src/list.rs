@@ -9,12 +9,12 @@
 //! Invariants: only commands the spec says are compiled are ever stored (the C boundary routes
 //! the others straight to the context); a command decodes to exactly the values it was
 //! compiled with (the short forms are chosen by comparing bits); storage grows fallibly, and a
-//! command that finds no room is not stored (GL_OUT_OF_MEMORY).
+//! command that finds no room is not stored (GL_OUT_OF_MEMORY), nor are the later ones.
 
 use crate::alloc;
 use crate::state::raster::PrimitiveMode;
 use crate::Context;
-use luz_core::{GlResult, Vec3, Vec4};
+use luz_core::{GlError, GlResult, Vec3, Vec4};
 
 /// A compiled command other than a [`Command`].
 pub type ListCommand = Box<dyn Fn(&mut Context) -> GlResult + Send + Sync>;
@@ -96,6 +96,9 @@ pub struct DisplayList {
     ops: Vec<Op>,
     floats: Vec<f32>,
     closures: Vec<ListCommand>,
+    /// A command found no room: the later ones are GL_OUT_OF_MEMORY at once (no retry of an
+    /// allocation that just failed, once per command).
+    out_of_memory: bool,
 }
 
 impl DisplayList {
@@ -129,8 +132,7 @@ impl DisplayList {
                 (Op::TexCoord { unit, size: n as u8 }, t.to_array(), n)
             }
         };
-        alloc::reserve(&mut self.ops, 1)?;
-        alloc::reserve(&mut self.floats, n)?;
+        self.room(1, n, 0)?;
         self.ops.push(op);
         self.floats.extend_from_slice(&data[..n]);
         Ok(())
@@ -139,11 +141,22 @@ impl DisplayList {
     /// Appends a closure command; GL_OUT_OF_MEMORY (and the list unchanged) when there is no
     /// room.
     pub fn push_closure(&mut self, f: ListCommand) -> GlResult {
-        alloc::reserve(&mut self.ops, 1)?;
-        alloc::reserve(&mut self.closures, 1)?;
+        self.room(1, 0, 1)?;
         self.ops.push(Op::Closure);
         self.closures.push(f);
         Ok(())
+    }
+
+    /// Makes room for `ops` opcodes, `floats` floats and `closures` closures.
+    fn room(&mut self, ops: usize, floats: usize, closures: usize) -> GlResult {
+        if self.out_of_memory {
+            return Err(GlError::OutOfMemory);
+        }
+        let r = alloc::reserve(&mut self.ops, ops)
+            .and_then(|_| alloc::reserve(&mut self.floats, floats))
+            .and_then(|_| alloc::reserve(&mut self.closures, closures));
+        self.out_of_memory = r.is_err();
+        r
     }
 
     /// Calls `f` with each command in order, decoded.

@@ -2,8 +2,8 @@
 //! process when an allocation fails, so every buffer that a command's arguments can make large
 //! grows through these helpers, and a failure is GL_OUT_OF_MEMORY (section 2.5) instead.
 //!
-//! In: a vector and the number of elements to add. Out: `Ok` with room for them, or
-//! `Err(OutOfMemory)` with the vector unchanged.
+//! In: a vector and the number of elements to add, or the values to copy. Out: `Ok` with room
+//! for them (or the copy), or `Err(OutOfMemory)` with the vector unchanged.
 
 use luz_core::{GlError, GlResult};
 
@@ -26,5 +26,13 @@ pub fn filled<T: Clone>(value: T, n: usize) -> GlResult<Vec<T>> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
     v.resize(n, value);
+    Ok(v)
+}
+
+/// A copy of `src` in a new vector, or GL_OUT_OF_MEMORY.
+pub fn copied<T: Clone>(src: &[T]) -> GlResult<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(src.len()).map_err(|_| GlError::OutOfMemory)?;
+    v.extend_from_slice(src);
     Ok(v)
 }

@@ -25,6 +25,7 @@
 //! and executing the list leaves the current values alone (checked against Mesa llvmpipe).
 //! glArrayElement compiles the attribute commands it stands for.
 
+use crate::alloc;
 use crate::buffer::{Buffer, BufferAccess, BufferTarget, BufferUsage, MAX_BUFFER_SIZE};
 use crate::context::Context;
 use crate::limits::MAX_TEXTURE_UNITS;
@@ -647,17 +648,18 @@ impl Context {
             Some(b) => b.draw_range(indices, len)?,
             None => mem.read(indices, len).ok_or(GlError::InvalidValue)?,
         };
-        Ok(match ty {
-            IndexType::UnsignedByte => bytes.iter().map(|&b| b as u32).collect(),
-            IndexType::UnsignedShort => bytes
-                .chunks_exact(2)
-                .map(|b| u16::from_ne_bytes([b[0], b[1]]) as u32)
-                .collect(),
-            IndexType::UnsignedInt => bytes
-                .chunks_exact(4)
-                .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
-                .collect(),
-        })
+        let mut out = Vec::new();
+        alloc::reserve(&mut out, count)?;
+        match ty {
+            IndexType::UnsignedByte => out.extend(bytes.iter().map(|&b| b as u32)),
+            IndexType::UnsignedShort => {
+                out.extend(bytes.chunks_exact(2).map(|b| u16::from_ne_bytes([b[0], b[1]]) as u32))
+            }
+            IndexType::UnsignedInt => {
+                out.extend(bytes.chunks_exact(4).map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]])))
+            }
+        }
+        Ok(out)
     }
 
     // ---- drawing (section 2.8) ----
@@ -823,7 +825,8 @@ impl Context {
                 }));
                 return Ok(());
             }
-            let (fc, rc) = (f.clone(), rows.clone());
+            let fc = FetchedVertices { input: f.input.try_clone()?, from_arrays: f.from_arrays };
+            let rc = rows.as_deref().map(alloc::copied).transpose()?;
             self.compile_only(Box::new(move |c| c.draw_compiled(mode, &fc, rc.as_deref())));
         }
         f.complete(&self.state.current);
@@ -861,7 +864,7 @@ impl Context {
         rows: Option<&[u32]>,
     ) -> GlResult {
         self.outside_begin_end()?;
-        let mut g = f.clone();
+        let mut g = FetchedVertices { input: f.input.try_clone()?, from_arrays: f.from_arrays };
         g.complete(&self.state.current);
         self.draw_fetched(mode, &g.input, rows)
     }

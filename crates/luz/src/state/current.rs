@@ -151,6 +151,11 @@ impl<T: SameBits> Column<T> {
         }
     }
 
+    /// A copy, or GL_OUT_OF_MEMORY.
+    pub fn try_clone(&self) -> GlResult<Column<T>> {
+        Ok(Column { constant: self.constant, values: alloc::copied(&self.values)? })
+    }
+
     fn clear(&mut self) {
         self.values.clear();
         if self.values.capacity() > KEPT_CAPACITY {
@@ -206,6 +211,22 @@ impl VertexInput {
         }
         self.fog_coord.clear();
         self.edge_flag.clear();
+    }
+    /// A copy, or GL_OUT_OF_MEMORY.
+    pub fn try_clone(&self) -> GlResult<VertexInput> {
+        let mut tex_coords: [Column<Vec4>; MAX_TEXTURE_UNITS] = Default::default();
+        for (t, src) in tex_coords.iter_mut().zip(&self.tex_coords) {
+            *t = src.try_clone()?;
+        }
+        Ok(VertexInput {
+            position: alloc::copied(&self.position)?,
+            normal: self.normal.try_clone()?,
+            color: self.color.try_clone()?,
+            secondary_color: self.secondary_color.try_clone()?,
+            tex_coords,
+            fog_coord: self.fog_coord.try_clone()?,
+            edge_flag: self.edge_flag.try_clone()?,
+        })
     }
     /// Appends one vertex at `p_obj` carrying the current attributes; GL_OUT_OF_MEMORY when
     /// there is no room, and then the vertices are as they were.

@@ -38,8 +38,9 @@ use crate::state::raster::PrimitiveMode;
 use luz_core::{gl, GlError, GlResult, Vec3, Vec4};
 use std::sync::{Arc, RwLock, RwLockReadGuard, RwLockWriteGuard};
 
-/// The most vertices one array draw fetches; more is GL_OUT_OF_MEMORY (each vertex costs
-/// about 150 bytes of columns and as much again after the vertex stage).
+/// The most vertices one array draw fetches; more is GL_OUT_OF_MEMORY (each vertex costs up
+/// to about 150 bytes of columns, those of the enabled arrays, and for the primitive types not
+/// drawn in batches as much again after the vertex stage).
 pub const MAX_DRAW_VERTICES: usize = 1 << 24;
 
 /// The application's memory, lent by the C boundary for the duration of one command.

@@ -454,33 +454,30 @@ fn read_array(
 /// vertices, and the runs of array elements to fetch. Dense indices fetch their whole range
 /// once; sparse ones fetch each distinct element alone (the application's arrays need hold
 /// only the elements the indices name).
-fn plan_indices(idx: &[u32]) -> (Vec<(usize, usize)>, Vec<u32>) {
+fn plan_indices(idx: &[u32]) -> GlResult<(Vec<(usize, usize)>, Vec<u32>)> {
     let (Some(&min), Some(&max)) = (idx.iter().min(), idx.iter().max()) else {
-        return (Vec::new(), Vec::new());
+        return Ok((Vec::new(), Vec::new()));
     };
     let span = (max - min) as usize + 1;
+    let mut rows = Vec::new();
+    alloc::reserve(&mut rows, idx.len())?;
     if span <= 2 * idx.len() + 64 {
-        return (
-            vec![(min as usize, span)],
-            idx.iter().map(|&i| i - min).collect(),
-        );
+        rows.extend(idx.iter().map(|&i| i - min));
+        return Ok((vec![(min as usize, span)], rows));
     }
-    let mut unique = idx.to_vec();
+    let mut unique = alloc::copied(idx)?;
     unique.sort_unstable();
     unique.dedup();
     let mut runs: Vec<(usize, usize)> = Vec::new();
     for &u in &unique {
         match runs.last_mut() {
             Some((lo, n)) if *lo + *n == u as usize => *n += 1,
-            _ => runs.push((u as usize, 1)),
+            _ => alloc::push(&mut runs, (u as usize, 1))?,
         }
     }
     // `unique` is sorted, so the row of an index is its position there.
-    let rows = idx
-        .iter()
-        .map(|i| unique.binary_search(i).unwrap_or(0) as u32)
-        .collect();
-    (runs, rows)
+    rows.extend(idx.iter().map(|i| unique.binary_search(i).unwrap_or(0) as u32));
+    Ok((runs, rows))
 }
 
 fn v4(a: [f32; 4]) -> Vec4 {
@@ -749,7 +746,7 @@ impl Context {
             self.compile_empty_draw();
             return Ok(());
         }
-        let (runs, rows) = plan_indices(&idx);
+        let (runs, rows) = plan_indices(&idx)?;
         let f = self.fetch(mem, &runs)?;
         self.draw_or_compile(mode, f, Some(rows))
     }
@@ -1447,10 +1444,10 @@ mod tests {
 
     #[test]
     fn index_plans_fetch_dense_ranges_once_and_sparse_elements_alone() {
-        let (runs, rows) = plan_indices(&[5, 7, 6, 5]);
+        let (runs, rows) = plan_indices(&[5, 7, 6, 5]).unwrap();
         assert_eq!(runs, vec![(5, 3)]);
         assert_eq!(rows, vec![0, 2, 1, 0]);
-        let (runs, rows) = plan_indices(&[1_000_000, 3, 4, 1_000_000, 9]);
+        let (runs, rows) = plan_indices(&[1_000_000, 3, 4, 1_000_000, 9]).unwrap();
         assert_eq!(runs, vec![(3, 2), (9, 1), (1_000_000, 1)]);
         assert_eq!(rows, vec![3, 0, 1, 3, 2]);
         // A sparse fetch asks the client memory for the named elements only.

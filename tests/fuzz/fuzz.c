@@ -18,6 +18,7 @@
 #include "rt_glx.h"
 #endif
 #include <stdarg.h>
+#include <time.h>
 
 /* ---- arguments: drawn from the call's stream, and written down for --emit-c ---- */
 
@@ -863,6 +864,8 @@ int main(int argc, char **argv)
         unsigned pick;
         int lo = 0, hi = g_entries - 1;
         Args a;
+        struct timespec t0, t1;
+        double secs;
         if (kept && !kept[i])
             continue;
         a.s = &s;
@@ -877,11 +880,18 @@ int main(int argc, char **argv)
             else
                 lo = mid + 1;
         }
-        if (g_emit)
+        if (g_emit) {
             printf("    /* %ld */ rt_tick(); ", i);
-        else
-            rt_tick();
+            g_table[lo].gen(&a);
+            continue;
+        }
+        rt_tick();
+        clock_gettime(CLOCK_MONOTONIC, &t0);
         g_table[lo].gen(&a);
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
+        if (secs > 0.25)
+            fprintf(stderr, "fuzz: call %ld (%s) took %.2f s\n", i, g_table[lo].name, secs);
     }
     if (g_emit) {
         printf("    rt_finish();\n    fprintf(stderr, \"reproducer: done\\n\");\n    return 0;\n}\n");

@@ -18,6 +18,7 @@
  *     build exponential towers that no implementation finishes in 10 s. glCallLists compiled into
  *     a list (or made while some list sets GL_LIST_BASE) counts each name as the costliest list;
  *   - work caps: draws use at most RT_ARR_VERTS vertices, evaluator meshes at most 1024 steps a side.
+ * Cost units: a call is 1, a vertex 1/2 (it may cover the whole window), 256 pixels of a rectangle 1.
  * Invariant: nothing here depends on anything but the key and the GL state, so the driver and an
  * emitted program make exactly the same calls.
  */
@@ -590,7 +591,7 @@ static void rt_DrawArrays(GLenum mode, GLint first, GLsizei count)
     count = rt_count(first, count);
     if (!rt_arrays_ok())
         return;
-    rt_cost(count / 16.0);
+    rt_cost(count / 2.0);
     glDrawArrays(mode, first, count);
 }
 
@@ -609,7 +610,7 @@ static void rt_MultiDrawArrays(GLenum mode, GLsizei prims, uint64_t key)
     }
     if (!rt_arrays_ok())
         return;
-    rt_cost(total / 16.0);
+    rt_cost(total / 2.0);
     glMultiDrawArrays(mode, first, count, prims);
 }
 
@@ -661,7 +662,7 @@ static int rt_element_draw(GLsizei *count, GLenum type, uint64_t key, const void
     *idx = rt_indices(type, *count, 0, key, &ok);
     if (!ok || !rt_arrays_ok())
         return 0;
-    rt_cost(*count / 16.0);
+    rt_cost(*count / 2.0);
     return 1;
 }
 
@@ -698,7 +699,7 @@ static void rt_MultiDrawElements(GLenum mode, GLenum type, GLsizei prims, uint64
     }
     if (!rt_arrays_ok())
         return;
-    rt_cost(total / 16.0);
+    rt_cost(total / 2.0);
     glMultiDrawElements(mode, count, type, idx, prims);
 }
 
@@ -765,7 +766,7 @@ static GLint rt_span(GLint a, GLint b) { return (int64_t)b - a > 1024 ? (GLint)(
 static void rt_EvalMesh1(GLenum mode, GLint i1, GLint i2)
 {
     i2 = rt_span(i1, i2);
-    rt_cost(((double)i2 - i1) / 16.0);
+    rt_cost(((double)i2 - i1) / 2.0);
     glEvalMesh1(mode, i1, i2);
 }
 
@@ -773,7 +774,7 @@ static void rt_EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
 {
     i2 = rt_span(i1, i2);
     j2 = rt_span(j1, j2);
-    rt_cost(((double)i2 - i1) * ((double)j2 - j1) / 16.0);
+    rt_cost(((double)i2 - i1) * ((double)j2 - j1) / 2.0);
     glEvalMesh2(mode, i1, i2, j1, j2);
 }
 
@@ -984,37 +985,43 @@ static int rt_lists_allowed(const GLuint *names, const double *times, int n)
     return 1;
 }
 
+/* Follows GL_LIST_INDEX: a compile that ended (by any call) is recorded, one that began is
+ * followed. Where the query fails (inside glBegin/glEnd, no context) nothing changes. */
+static void rt_sync_compile(void)
+{
+    GLint now = rt_geti(GL_LIST_INDEX, -7);
+    if (now == -7 || (GLuint)now == rt_pending.name)
+        return;
+    if (rt_pending.name) {
+        int i = rt_list_find(rt_pending.name);
+        for (int j = 0; j < RT_LISTS && i < 0; j++)
+            if (!rt_lists[j].used)
+                i = j;
+        if (i < 0)
+            rt_lists_full = 1;
+        else {
+            rt_lists[i] = rt_pending;
+            rt_lists[i].used = 1;
+        }
+    }
+    memset(&rt_pending, 0, sizeof rt_pending);
+    rt_pending.name = (GLuint)now;
+    if (now)
+        rt_pending_exec = rt_geti(GL_LIST_MODE, GL_COMPILE) == GL_COMPILE_AND_EXECUTE;
+}
+
 static void rt_NewList(GLuint name, GLenum mode)
 {
-    GLint now;
+    rt_sync_compile();
     glNewList(name, mode);
-    now = rt_geti(GL_LIST_INDEX, 0);
-    if (now != 0 && !rt_pending.name) {
-        memset(&rt_pending, 0, sizeof rt_pending);
-        rt_pending.name = (GLuint)now;
-        rt_pending_exec = rt_geti(GL_LIST_MODE, GL_COMPILE) == GL_COMPILE_AND_EXECUTE;
-    }
+    rt_sync_compile();
 }
 
 static void rt_EndList(void)
 {
-    GLint now;
-    int i;
+    rt_sync_compile();
     glEndList();
-    now = rt_geti(GL_LIST_INDEX, -7);
-    if (now != 0 || !rt_pending.name)
-        return;
-    i = rt_list_find(rt_pending.name);
-    for (int j = 0; j < RT_LISTS && i < 0; j++)
-        if (!rt_lists[j].used)
-            i = j;
-    if (i < 0)
-        rt_lists_full = 1;
-    else {
-        rt_lists[i] = rt_pending;
-        rt_lists[i].used = 1;
-    }
-    rt_pending.name = 0;
+    rt_sync_compile();
 }
 
 static int rt_base_setters(void)
@@ -1034,8 +1041,9 @@ static void rt_ListBase(GLuint base)
 
 static void rt_DeleteLists(GLuint first, GLsizei range)
 {
+    int outside = rt_outside_begin(); /* inside glBegin/glEnd the lists stay */
     glDeleteLists(first, range);
-    for (int i = 0; i < RT_LISTS && range > 0; i++)
+    for (int i = 0; i < RT_LISTS && range > 0 && outside; i++)
         if (rt_lists[i].used && rt_lists[i].name >= first &&
             (int64_t)rt_lists[i].name - first < range)
             rt_lists[i].used = 0;
@@ -1044,6 +1052,7 @@ static void rt_DeleteLists(GLuint first, GLsizei range)
 static void rt_CallList(GLuint name)
 {
     double one = 1;
+    rt_sync_compile();
     if (rt_lists_allowed(&name, &one, 1))
         glCallList(name);
 }
@@ -1057,6 +1066,7 @@ static void rt_CallLists(GLsizei n, GLenum type, uint64_t key)
     GLint base = rt_geti(GL_LIST_BASE, 0);
     unsigned char *p = rt_buf;
     int distinct = 0;
+    rt_sync_compile();
     if (n > 1024)
         n = 1024;
     for (GLsizei i = 0; i < n; i++) {

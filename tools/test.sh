@@ -9,7 +9,8 @@
 #  5. runs the GLX checks (tests/glx/run: glxinfo, glxgears, freeglut and PyOpenGL programs under
 #     Xvfb) and the piglit tests named in tests/piglit-must-pass.txt on luz's libGL.so.1, through
 #     the runner and test list of $LUZ_CONFORMANCE (default ../shared/conformance beside the checkout); each must
-#     pass. Needs the Debian packages piglit, xvfb, mesa-utils, freeglut3-dev and PyOpenGL.
+#     pass. Needs the Debian packages piglit, xvfb, mesa-utils, freeglut3-dev and PyOpenGL;
+#  6. runs the fuzzer's short run and its regression programs (tests/fuzz/run --short).
 # The last line is `N passed, N failed` over all of it.
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -144,6 +145,23 @@ else
   passed=$((passed + pp))
   failed=$((failed + pf))
 fi
+
+echo "== fuzz: the short run (tests/fuzz/run --short, about 2 minutes) and tests/fuzz/regress"
+# Random GL call sequences on luz, OSMesa and GLX (under an Xvfb the runner starts), one process
+# per seed; every seed that aborts, crashes, panics, hangs or reaches 1 GiB is a failure, and so is
+# every regression program that does not exit cleanly.
+tests/fuzz/run --short 2>&1 | tee "$log"
+fuzz_status=${PIPESTATUS[0]}
+fline=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -1)
+fp=$(echo "$fline" | awk '{ print $1 + 0 }')
+ff=$(echo "$fline" | awk '{ print $3 + 0 }')
+if [ -z "$fline" ] || { [ "$fuzz_status" != 0 ] && [ "$ff" = 0 ]; }; then
+  ff=$((ff + 1))
+fi
+echo "fuzz: $fp passed, $ff failed"
+passed=$((passed + fp))
+failed=$((failed + ff))
+
 rm -f "$log" "$plist"
 
 echo "$passed passed, $failed failed"

@@ -8,9 +8,10 @@
  * NaN, +-Inf, 1e30, -FLT_MAX, small ranges (rt_real, rt_int). Pointers go through rt.h, which sizes
  * every buffer from the state the call will use.
  * Out: the calls made on the current library (exit 0 and "fuzz: done" on stderr when the process
- * survives), or with --emit-c a standalone C program on stdout making exactly the same calls: rt.h
- * (embedded whole) and one line per call. --keep FILE makes only the call indices listed in FILE
- * (whitespace separated), which is how the reducer replays subsets.
+ * survives), or with --emit-c a C program on stdout making exactly the same calls: one line per
+ * call over rt.h, which it includes (checking RT_GENERATION, so that a program reduced under other
+ * value draws does not build) or with --standalone embeds whole. --keep FILE makes only the call
+ * indices listed in FILE (whitespace separated), which is how the reducer replays subsets.
  * Built with -DRT_GLX the context is a GLX window under $DISPLAY and the table has GLX calls too.
  */
 #include "rt.h"
@@ -725,7 +726,9 @@ F2(glGetPixelMapfv, GE(a, e_maps), out_f(a)) F2(glGetPixelMapuiv, GE(a, e_maps),
 F2(glGetPixelMapusv, GE(a, e_maps), (GLushort *)out_ui(a))
 F1(rt_GetString, GE(a, e_strings)) F0(glGetError)
 
-#ifndef RT_GLX
+#ifdef RT_GLX
+F2(rt_glx, (unsigned)gz(a), gkey(a))
+#else
 F2(rt_osmesa, (unsigned)gz(a), gkey(a))
 #endif
 
@@ -743,7 +746,7 @@ static const Weight g_weights[] = {
     {"rt_TexImage2D", 3, 3}, {"glBindTexture", 3, 3}, {"rt_DrawPixels", 2, 2},
     {"rt_Bitmap", 2, 2}, {"glCopyPixels", 2, 2}, {"rt_NewList", 1, 30}, {"rt_EndList", 1, 30},
     {"rt_CallList", 1, 30}, {"rt_CallLists", 1, 10}, {"rt_ListBase", 1, 3},
-    {"rt_DeleteLists", 1, 3}, {"glGenLists", 1, 3}, {"rt_osmesa", 1, 1},
+    {"rt_DeleteLists", 1, 3}, {"glGenLists", 1, 3}, {"rt_osmesa", 1, 1}, {"rt_glx", 8, 8},
 };
 
 static unsigned weight_of(const char *name, int lists)
@@ -763,7 +766,8 @@ static int by_name(const void *x, const void *y)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: fuzz [--seed S] [--calls N] [--lists] [--keep FILE] [--emit-c] [--list-calls]\n");
+    fprintf(stderr, "usage: fuzz [--seed S] [--calls N] [--lists] [--keep FILE] [--emit-c [--standalone]] "
+                    "[--list-calls]\n");
     exit(2);
 }
 
@@ -788,7 +792,7 @@ int main(int argc, char **argv)
 {
     unsigned long long seed = 1;
     long calls = 1000;
-    int lists = 0, list_calls = 0;
+    int lists = 0, list_calls = 0, standalone = 0;
     const char *keep = NULL;
     unsigned char *kept = NULL;
     unsigned *cum;
@@ -804,6 +808,8 @@ int main(int argc, char **argv)
             keep = argv[++i];
         else if (!strcmp(argv[i], "--emit-c"))
             g_emit = 1;
+        else if (!strcmp(argv[i], "--standalone"))
+            standalone = 1;
         else if (!strcmp(argv[i], "--list-calls"))
             list_calls = 1;
         else
@@ -841,7 +847,7 @@ int main(int argc, char **argv)
     }
     if (g_emit) {
         printf("/* A reproducer printed by tests/fuzz/fuzz --emit-c: seed %llu, %ld calls%s%s.\n"
-               " * Build: cc -std=gnu99 THIS.c %s -lm; it must exit 0 with no \"panicked at\" on stderr. */\n",
+               " * Build: cc -std=gnu99 -I tests/fuzz THIS.c %s -lm; it must exit 0 with no \"panicked at\" on stderr. */\n",
                seed, calls, lists ? ", --lists" : "", keep ? ", the calls of a --keep file" : "",
 #ifdef RT_GLX
                "-lGL -lX11"
@@ -852,11 +858,19 @@ int main(int argc, char **argv)
 #ifdef RT_GLX
         printf("#define RT_GLX 1\n");
 #endif
-        emit_file(FUZZ_DIR "/rt.h");
+        if (standalone) {
+            emit_file(FUZZ_DIR "/rt.h");
 #ifdef RT_GLX
-        emit_file(FUZZ_DIR "/rt_glx.h");
+            emit_file(FUZZ_DIR "/rt_glx.h");
 #endif
-        printf("\nint main(void)\n{\n    rt_setup();\n");
+        } else {
+            printf("#include \"rt.h\"\n");
+#ifdef RT_GLX
+            printf("#include \"rt_glx.h\"\n");
+#endif
+            printf("RT_REQUIRE_GENERATION(%d);\n", RT_GENERATION);
+        }
+        printf("int main(void)\n{\n    rt_setup();\n");
     } else
         rt_setup();
     for (long i = 0; i < calls; i++) {
@@ -894,7 +908,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "fuzz: call %ld (%s) took %.2f s\n", i, g_table[lo].name, secs);
     }
     if (g_emit) {
-        printf("    rt_finish();\n    fprintf(stderr, \"reproducer: done\\n\");\n    return 0;\n}\n");
+        printf("    return rt_finish();\n}\n");
         return 0;
     }
     rt_finish();

@@ -36,6 +36,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Bumped whenever a key draws other values or rt makes other calls: programs printed by --emit-c
+ * check it, since their meaning is the values drawn. */
+#define RT_GENERATION 1
+/* A program made for generation n builds only against it (a C99 static assertion). */
+#define RT_REQUIRE_GENERATION(n) typedef char rt_generation_is_##n[(n) == RT_GENERATION ? 1 : -1]
+
 #define RT_CAP ((size_t)64 << 20)
 #define RT_ARR_VERTS 16384
 #define RT_ARR_STRIDE_MAX 256
@@ -1183,7 +1189,12 @@ static void rt_osmesa(unsigned op, uint64_t key)
     rt_arrays_ok();
 }
 
-static void rt_finish(void) { glFinish(); }
+static int rt_finish(void)
+{
+    glFinish();
+    fprintf(stderr, "fuzz: finished\n");
+    return 0;
+}
 #endif
 
 #endif

@@ -38,7 +38,7 @@
 
 /* Bumped whenever a key draws other values or rt makes other calls: programs printed by --emit-c
  * check it, since their meaning is the values drawn. */
-#define RT_GENERATION 1
+#define RT_GENERATION 2
 /* A program made for generation n builds only against it (a C99 static assertion). */
 #define RT_REQUIRE_GENERATION(n) typedef char rt_generation_is_##n[(n) == RT_GENERATION ? 1 : -1]
 
@@ -991,11 +991,51 @@ static int rt_lists_allowed(const GLuint *names, const double *times, int n)
     return 1;
 }
 
+/* Each context compiles on its own: the compile of the current one is rt_pending, the others wait
+ * here, keyed by rt_context_id() (set by rt_setup). */
+#define RT_CONTEXTS 8
+static void *(*rt_context_id)(void);
+static void *rt_active_context;
+static struct {
+    void *id;
+    rt_list list;
+    int exec;
+} rt_waiting[RT_CONTEXTS];
+
+static void rt_switch_compile(void)
+{
+    void *now = rt_context_id ? rt_context_id() : NULL;
+    int i, free_slot = -1;
+    if (now == rt_active_context)
+        return;
+    for (i = 0; i < RT_CONTEXTS; i++)
+        if (!rt_waiting[i].id || rt_waiting[i].id == rt_active_context) {
+            free_slot = i;
+            break;
+        }
+    if (free_slot >= 0 && rt_active_context) {
+        rt_waiting[free_slot].id = rt_active_context;
+        rt_waiting[free_slot].list = rt_pending;
+        rt_waiting[free_slot].exec = rt_pending_exec;
+    }
+    memset(&rt_pending, 0, sizeof rt_pending);
+    rt_pending_exec = 0;
+    for (i = 0; i < RT_CONTEXTS; i++)
+        if (now && rt_waiting[i].id == now) {
+            rt_pending = rt_waiting[i].list;
+            rt_pending_exec = rt_waiting[i].exec;
+            rt_waiting[i].id = NULL;
+        }
+    rt_active_context = now;
+}
+
 /* Follows GL_LIST_INDEX: a compile that ended (by any call) is recorded, one that began is
  * followed. Where the query fails (inside glBegin/glEnd, no context) nothing changes. */
 static void rt_sync_compile(void)
 {
-    GLint now = rt_geti(GL_LIST_INDEX, -7);
+    GLint now;
+    rt_switch_compile();
+    now = rt_geti(GL_LIST_INDEX, -7);
     if (now == -7 || (GLuint)now == rt_pending.name)
         return;
     if (rt_pending.name) {
@@ -1117,9 +1157,12 @@ static void rt_CallLists(GLsizei n, GLenum type, uint64_t key)
 static OSMesaContext rt_ctx[2];
 static unsigned char *rt_color[2];   /* RT_W x RT_H pixels of up to 16 bytes */
 
+static void *rt_osmesa_context(void) { return (void *)OSMesaGetCurrentContext(); }
+
 static void rt_setup(void)
 {
     rt_init_memory();
+    rt_context_id = rt_osmesa_context;
     rt_ctx[0] = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
     rt_ctx[1] = OSMesaCreateContextExt(OSMESA_BGRA, 16, 0, 0, rt_ctx[0]);
     rt_color[0] = (unsigned char *)calloc((size_t)RT_W * RT_H, 16);
@@ -1186,6 +1229,7 @@ static void rt_osmesa(unsigned op, uint64_t key)
             OSMesaMakeCurrent(rt_ctx[0], rt_color[0], GL_UNSIGNED_BYTE, RT_W, RT_H);
         break;
     }
+    rt_sync_compile();
     rt_arrays_ok();
 }
 

@@ -50,6 +50,8 @@ static Window rt_make_window(XVisualInfo *vi)
     return w;
 }
 
+static void *rt_glx_context(void) { return (void *)glXGetCurrentContext(); }
+
 static void rt_setup(void)
 {
     int attrs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_DEPTH_SIZE, 24,
@@ -61,6 +63,7 @@ static void rt_setup(void)
     GLXFBConfig *cfgs;
     XVisualInfo *cvi;
     rt_init_memory();
+    rt_context_id = rt_glx_context;
     rt_dpy = XOpenDisplay(NULL);
     if (!rt_dpy) {
         fprintf(stderr, "fuzz: no X display (DISPLAY unset?)\n");

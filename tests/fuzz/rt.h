@@ -38,7 +38,7 @@
 
 /* Bumped whenever a key draws other values or rt makes other calls: programs printed by --emit-c
  * check it, since their meaning is the values drawn. */
-#define RT_GENERATION 2
+#define RT_GENERATION 3
 /* A program made for generation n builds only against it (a C99 static assertion). */
 #define RT_REQUIRE_GENERATION(n) typedef char rt_generation_is_##n[(n) == RT_GENERATION ? 1 : -1]
 
@@ -57,6 +57,8 @@ static unsigned char *rt_arr;    /* vertex array memory, alive for the whole run
 static GLfloat rt_feedback[RT_FEEDBACK_MAX];
 static GLuint rt_select[RT_FEEDBACK_MAX];
 static double rt_total;          /* cost spent so far (calls, vertices, pixels) */
+#define RT_CONTEXTS 8
+static void *(*rt_context_id)(void); /* the current context, set by rt_setup */
 
 /* ---- random values ---- */
 
@@ -533,7 +535,8 @@ static void rt_TexCoordPointer(GLint n, GLenum t, GLsizei st, uint64_t key) { gl
 static void rt_InterleavedArrays(GLenum f, GLsizei st, uint64_t key) { glInterleavedArrays(f, rt_stride(st), rt_arr_ptr(key)); rt_arrays_ok(); }
 
 /* Whether every enabled client array reads rt_arr or a buffer object. Inside glBegin/glEnd the
- * queries fail; the last answer stands then (arrays cannot change there without an error). */
+ * queries fail; the context's last answer stands then (arrays cannot change there without an
+ * error, and calls that could are not made there). */
 static int rt_one_array_ok(GLenum array, GLenum binding, GLenum pointer)
 {
     GLint b = -7;
@@ -549,9 +552,27 @@ static int rt_one_array_ok(GLenum array, GLenum binding, GLenum pointer)
     return (unsigned char *)p >= rt_arr && (unsigned char *)p < rt_arr + RT_ARR_OFFS;
 }
 
+/* The last answer of rt_arrays_ok in the current context (0 for one never asked). */
+static int *rt_arrays_last(void)
+{
+    static struct {
+        void *id;
+        int ok;
+    } seen[RT_CONTEXTS];
+    static int none;
+    void *id = rt_context_id ? rt_context_id() : NULL;
+    for (int i = 0; i < RT_CONTEXTS; i++)
+        if (seen[i].id == id || !seen[i].id) {
+            seen[i].id = id;
+            return &seen[i].ok;
+        }
+    none = 0;
+    return &none;
+}
+
 static int rt_arrays_ok(void)
 {
-    static int last = 1;
+    int *last = rt_arrays_last();
     static const GLenum a[][3] = {
         {GL_VERTEX_ARRAY, GL_VERTEX_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_POINTER},
         {GL_NORMAL_ARRAY, GL_NORMAL_ARRAY_BUFFER_BINDING, GL_NORMAL_ARRAY_POINTER},
@@ -564,7 +585,7 @@ static int rt_arrays_ok(void)
     GLint active = rt_geti(GL_CLIENT_ACTIVE_TEXTURE, -7), units = rt_geti(GL_MAX_TEXTURE_UNITS, 1);
     int ok = 1;
     if (active == -7)
-        return last;
+        return *last;
     for (unsigned i = 0; i < sizeof a / sizeof a[0] && ok == 1; i++)
         ok = rt_one_array_ok(a[i][0], a[i][1], a[i][2]);
     for (GLint u = 0; u < units && u < 32 && ok == 1; u++) {
@@ -574,8 +595,8 @@ static int rt_arrays_ok(void)
     }
     glClientActiveTexture(active);
     if (ok < 0)
-        return last;
-    last = ok;
+        return *last;
+    *last = ok;
     return ok;
 }
 
@@ -993,8 +1014,6 @@ static int rt_lists_allowed(const GLuint *names, const double *times, int n)
 
 /* Each context compiles on its own: the compile of the current one is rt_pending, the others wait
  * here, keyed by rt_context_id() (set by rt_setup). */
-#define RT_CONTEXTS 8
-static void *(*rt_context_id)(void);
 static void *rt_active_context;
 static struct {
     void *id;

@@ -119,23 +119,22 @@ static int32_t rt_int(uint64_t *s)
     return special[rt_below(s, sizeof special / sizeof special[0])];
 }
 
-/* A scratch area of n elements of T, filled by EXPR (which may use s), rotating over 8 slots so
- * that one call can take several. */
-static void *rt_scratch(size_t bytes)
+/* A zeroed scratch area of 512 bytes, rotating over 8 slots so that one call can take several. */
+static void *rt_scratch(void)
 {
     static unsigned char slots[8][512];
     static unsigned next;
     void *p = slots[next++ % 8];
     memset(p, 0, sizeof slots[0]);
-    (void)bytes;
     return p;
 }
 
+/* NAME(key, n): n values of T (at most 512 bytes of them) drawn by EXPR from the stream s. */
 #define RT_VEC(NAME, T, EXPR)                                                  \
     static const T *NAME(uint64_t key, unsigned n)                          \
     {                                                                         \
         uint64_t s = key;                                                     \
-        T *v = (T *)rt_scratch(n * sizeof(T));                                \
+        T *v = (T *)rt_scratch();                                             \
         for (unsigned i = 0; i < n && i * sizeof(T) < 512; i++)               \
             v[i] = (T)(EXPR);                                                 \
         return v;                                                             \

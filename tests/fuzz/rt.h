@@ -17,7 +17,8 @@
  *     would push the run's total past RT_TOTAL_COST, is skipped: random lists calling each other
  *     build exponential towers that no implementation finishes in 10 s. glCallLists compiled into
  *     a list (or made while some list sets GL_LIST_BASE) counts each name as the costliest list;
- *   - work caps: draws use at most RT_ARR_VERTS vertices, evaluator meshes at most 1024 steps a side.
+ *   - work caps: a draw (glMultiDraw* included, over all its primitives) uses at most RT_ARR_VERTS
+ *     vertices, evaluator meshes at most 1024 steps a side.
  * Cost units: a call is 1, a vertex 1/2 (it may cover the whole window), 256 pixels of a rectangle 1.
  * Invariant: nothing here depends on anything but the key and the GL state, so the driver and an
  * emitted program make exactly the same calls.
@@ -38,7 +39,7 @@
 
 /* Bumped whenever a key draws other values or rt makes other calls: programs printed by --emit-c
  * check it, since their meaning is the values drawn. */
-#define RT_GENERATION 3
+#define RT_GENERATION 4
 /* A program made for generation n builds only against it (a C99 static assertion). */
 #define RT_REQUIRE_GENERATION(n) typedef char rt_generation_is_##n[(n) == RT_GENERATION ? 1 : -1]
 
@@ -632,6 +633,8 @@ static void rt_MultiDrawArrays(GLenum mode, GLsizei prims, uint64_t key)
     for (GLsizei i = 0; i < prims; i++) {
         first[i] = (GLint)rt_below(&s, RT_ARR_VERTS);
         count[i] = rt_count(first[i], (GLsizei)rt_below(&s, 2048) - ((rt_next(&s) & 31) == 0));
+        if (total + count[i] > RT_ARR_VERTS)
+            count[i] = 0; /* all the primitives together draw at most RT_ARR_VERTS vertices */
         total += count[i] > 0 ? count[i] : 0;
     }
     if (!rt_arrays_ok())
@@ -718,6 +721,8 @@ static void rt_MultiDrawElements(GLenum mode, GLenum type, GLsizei prims, uint64
     for (GLsizei i = 0; i < prims; i++) {
         int ok;
         count[i] = (GLsizei)rt_below(&s, 1024) - ((rt_next(&s) & 31) == 0);
+        if (total + count[i] > RT_ARR_VERTS)
+            count[i] = 0;
         idx[i] = rt_indices(type, count[i], (size_t)i * 4096 * 4, rt_next(&s), &ok);
         total += count[i] > 0 ? count[i] : 0;
         if (!ok)

@@ -16,7 +16,8 @@
  *     cost with nesting up to MAX_LIST_NESTING (64, section 5.4) would exceed RT_LIST_COST, or that
  *     would push the run's total past RT_TOTAL_COST, is skipped: random lists calling each other
  *     build exponential towers that no implementation finishes in 10 s. glCallLists compiled into
- *     a list (or made while some list sets GL_LIST_BASE) counts each name as the costliest list;
+ *     a list (or made while some list sets GL_LIST_BASE, or inside glBegin/glEnd where the base
+ *     cannot be read) counts each name as the costliest list;
  *   - work caps: a draw (glMultiDraw* included, over all its primitives) uses at most RT_ARR_VERTS
  *     vertices, evaluator meshes at most 1024 steps a side.
  * Cost units: a call is 1, a vertex 1/2 (it may cover the whole window), 256 pixels of a rectangle 1.
@@ -39,7 +40,7 @@
 
 /* Bumped whenever a key draws other values or rt makes other calls: programs printed by --emit-c
  * check it, since their meaning is the values drawn. */
-#define RT_GENERATION 4
+#define RT_GENERATION 5
 /* A program made for generation n builds only against it (a C99 static assertion). */
 #define RT_REQUIRE_GENERATION(n) typedef char rt_generation_is_##n[(n) == RT_GENERATION ? 1 : -1]
 
@@ -204,6 +205,14 @@ static GLint rt_geti(GLenum pname, GLint fallback)
     v[0] = fallback;
     glGetIntegerv(pname, v);
     return v[0];
+}
+
+/* Whether the query answers, for state that may hold any value (asked twice, with two fallbacks). */
+static int rt_geti_ok(GLenum pname, GLint *v)
+{
+    GLint a = rt_geti(pname, 0), b = rt_geti(pname, 1);
+    *v = a;
+    return a == b;
 }
 
 /* ---- pixel rectangles ---- */
@@ -1132,7 +1141,8 @@ static void rt_CallLists(GLsizei n, GLenum type, uint64_t key)
     static GLuint names[1024];
     static double times[1024];
     uint64_t s = key;
-    GLint base = rt_geti(GL_LIST_BASE, 0);
+    GLint base = 0;
+    int base_known = rt_geti_ok(GL_LIST_BASE, &base);
     unsigned char *p = rt_buf;
     int distinct = 0;
     rt_sync_compile();
@@ -1154,7 +1164,7 @@ static void rt_CallLists(GLsizei n, GLenum type, uint64_t key)
         default: break;
         }
         name += (uint32_t)base;
-        if (rt_pending.name || rt_base_setters())
+        if (rt_pending.name || rt_base_setters() || !base_known)
             name = 0; /* the base at execution time is not known here */
         {
             int e = 0;

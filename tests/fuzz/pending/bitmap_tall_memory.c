@@ -1,7 +1,7 @@
 /* A reproducer printed by tests/fuzz/fuzz --emit-c: seed 9, 2292 calls, --lists, the calls of a --keep file.
  * Build: cc -std=gnu99 -I tests/fuzz THIS.c -lOSMesa -lm; it must exit 0 with no "panicked at" on stderr. */
 #include "rt.h"
-RT_REQUIRE_GENERATION(4);
+RT_REQUIRE_GENERATION(5);
 int main(void)
 {
     rt_setup();

@@ -5,9 +5,11 @@
 //!   and the C boundary records (the first one sticks until glGetError reads it).
 //! - [`gl`]: the numeric values of GL, GLX and OSMesa tokens, for the C boundary's decoders.
 //! - Small enums that several stages share ([`Face`], [`CompareFunc`]).
+//! - [`zeroed`]: fallible zeroed byte storage that stays untouched until written.
 
 pub mod gl;
 pub mod math;
+pub mod zeroed;
 
 pub use math::{Mat4, Vec2, Vec3, Vec4};
 

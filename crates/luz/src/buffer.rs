@@ -126,14 +126,13 @@ impl Buffer {
         if size > MAX_BUFFER_SIZE {
             return Err(GlError::OutOfMemory);
         }
-        let mut data = Vec::new();
-        if data.try_reserve_exact(size).is_err() {
-            return Err(GlError::OutOfMemory);
-        }
-        match src {
-            Some(s) => data.extend_from_slice(&s[..size]),
-            None => data.resize(size, 0),
-        }
+        // Without data the store is zeroed pages the program has not touched yet, so a large
+        // buffer it never writes costs no memory (the specification leaves the contents
+        // undefined; luz gives zeros).
+        let data = match src {
+            Some(s) => crate::alloc::copied(&s[..size])?,
+            None => luz_core::zeroed::try_zeroed_bytes(size).ok_or(GlError::OutOfMemory)?,
+        };
         self.data = data;
         self.usage = usage;
         self.mapped = false;

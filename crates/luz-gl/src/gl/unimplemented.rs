@@ -49,7 +49,7 @@ mod tests {
             assert_ne!(address(n), 0, "{n} has no entry point");
         }
         // Implemented commands are not stubs.
-        assert_eq!(address("glBegin"), crate::gl::immediate::glBegin as usize);
+        assert_eq!(address("glBegin"), crate::gl::immediate::glBegin as *const () as usize);
         assert_eq!(address("glFooBar"), 0);
         assert!(crate::implemented("glBegin") && !crate::implemented("glCreateShader"));
     }

@@ -72,6 +72,23 @@ pub(crate) struct Field {
 }
 
 impl PixelFormat {
+    /// Every format of table 3.6, for sweeps and fuzzing.
+    pub const ALL: [PixelFormat; 13] = [
+        PixelFormat::ColorIndex,
+        PixelFormat::StencilIndex,
+        PixelFormat::DepthComponent,
+        PixelFormat::Red,
+        PixelFormat::Green,
+        PixelFormat::Blue,
+        PixelFormat::Alpha,
+        PixelFormat::Rgb,
+        PixelFormat::Rgba,
+        PixelFormat::Bgr,
+        PixelFormat::Bgra,
+        PixelFormat::Luminance,
+        PixelFormat::LuminanceAlpha,
+    ];
+
     pub fn from_gl(e: u32) -> Option<PixelFormat> {
         use PixelFormat::*;
         Some(match e {
@@ -152,6 +169,30 @@ impl PixelFormat {
 }
 
 impl PixelType {
+    /// Every type of tables 3.5 and 3.8, for sweeps and fuzzing.
+    pub const ALL: [PixelType; 20] = [
+        PixelType::UnsignedByte,
+        PixelType::Byte,
+        PixelType::UnsignedShort,
+        PixelType::Short,
+        PixelType::UnsignedInt,
+        PixelType::Int,
+        PixelType::Float,
+        PixelType::Bitmap,
+        PixelType::UnsignedByte3_3_2,
+        PixelType::UnsignedByte2_3_3Rev,
+        PixelType::UnsignedShort5_6_5,
+        PixelType::UnsignedShort5_6_5Rev,
+        PixelType::UnsignedShort4_4_4_4,
+        PixelType::UnsignedShort4_4_4_4Rev,
+        PixelType::UnsignedShort5_5_5_1,
+        PixelType::UnsignedShort1_5_5_5Rev,
+        PixelType::UnsignedInt8_8_8_8,
+        PixelType::UnsignedInt8_8_8_8Rev,
+        PixelType::UnsignedInt10_10_10_2,
+        PixelType::UnsignedInt2_10_10_10Rev,
+    ];
+
     pub fn from_gl(e: u32) -> Option<PixelType> {
         use PixelType::*;
         Some(match e {
@@ -381,51 +422,12 @@ pub fn check_format_type(format: PixelFormat, ty: PixelType) -> GlResult {
 mod tests {
     use super::*;
 
-    const FORMATS: [PixelFormat; 13] = [
-        PixelFormat::ColorIndex,
-        PixelFormat::StencilIndex,
-        PixelFormat::DepthComponent,
-        PixelFormat::Red,
-        PixelFormat::Green,
-        PixelFormat::Blue,
-        PixelFormat::Alpha,
-        PixelFormat::Rgb,
-        PixelFormat::Rgba,
-        PixelFormat::Bgr,
-        PixelFormat::Bgra,
-        PixelFormat::Luminance,
-        PixelFormat::LuminanceAlpha,
-    ];
-
-    pub(crate) const TYPES: [PixelType; 20] = [
-        PixelType::UnsignedByte,
-        PixelType::Byte,
-        PixelType::UnsignedShort,
-        PixelType::Short,
-        PixelType::UnsignedInt,
-        PixelType::Int,
-        PixelType::Float,
-        PixelType::Bitmap,
-        PixelType::UnsignedByte3_3_2,
-        PixelType::UnsignedByte2_3_3Rev,
-        PixelType::UnsignedShort5_6_5,
-        PixelType::UnsignedShort5_6_5Rev,
-        PixelType::UnsignedShort4_4_4_4,
-        PixelType::UnsignedShort4_4_4_4Rev,
-        PixelType::UnsignedShort5_5_5_1,
-        PixelType::UnsignedShort1_5_5_5Rev,
-        PixelType::UnsignedInt8_8_8_8,
-        PixelType::UnsignedInt8_8_8_8Rev,
-        PixelType::UnsignedInt10_10_10_2,
-        PixelType::UnsignedInt2_10_10_10Rev,
-    ];
-
     #[test]
     fn enums_round_trip_through_gl() {
-        for fmt in FORMATS {
+        for fmt in PixelFormat::ALL {
             assert_eq!(PixelFormat::from_gl(fmt.to_gl()), Some(fmt));
         }
-        for ty in TYPES {
+        for ty in PixelType::ALL {
             assert_eq!(PixelType::from_gl(ty.to_gl()), Some(ty));
         }
         assert_eq!(PixelFormat::from_gl(gl::UNSIGNED_BYTE), None);
@@ -435,7 +437,7 @@ mod tests {
 
     #[test]
     fn packed_fields_fill_their_unit_exactly() {
-        for ty in TYPES {
+        for ty in PixelType::ALL {
             if let Some(fields) = ty.fields() {
                 let mut used = 0u64;
                 for fl in fields {
@@ -491,9 +493,9 @@ mod tests {
         assert_eq!(check_format_type(StencilIndex, Float), Ok(()));
         // Count the legal pairs: 13 formats x 7 plain types, 2 index formats with BITMAP,
         // RGB with 4 packed types, RGBA and BGRA with 8 each.
-        let legal = FORMATS
+        let legal = PixelFormat::ALL
             .iter()
-            .flat_map(|&fm| TYPES.iter().map(move |&t| (fm, t)))
+            .flat_map(|&fm| PixelType::ALL.iter().map(move |&t| (fm, t)))
             .filter(|&(fm, t)| check_format_type(fm, t).is_ok())
             .count();
         assert_eq!(legal, 13 * 7 + 2 + 4 + 16);

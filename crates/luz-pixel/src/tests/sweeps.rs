@@ -19,28 +19,6 @@ const COLOR_FORMATS: [PixelFormat; 10] = [
     Luminance,
     LuminanceAlpha,
 ];
-const ALL_TYPES: [PixelType; 20] = [
-    UnsignedByte,
-    Byte,
-    UnsignedShort,
-    Short,
-    UnsignedInt,
-    Int,
-    Float,
-    Bitmap,
-    UnsignedByte3_3_2,
-    UnsignedByte2_3_3Rev,
-    UnsignedShort5_6_5,
-    UnsignedShort5_6_5Rev,
-    UnsignedShort4_4_4_4,
-    UnsignedShort4_4_4_4Rev,
-    UnsignedShort5_5_5_1,
-    UnsignedShort1_5_5_5Rev,
-    UnsignedInt8_8_8_8,
-    UnsignedInt8_8_8_8Rev,
-    UnsignedInt10_10_10_2,
-    UnsignedInt2_10_10_10Rev,
-];
 
 /// Bytes that are a valid image of any type: for FLOAT, replace each element by a finite value
 /// so that equality of floats means equality of bits.
@@ -94,7 +72,7 @@ fn every_color_pair_round_trips_bytes_and_values() {
     let (w, h) = (5, 3);
     let mut tested = 0;
     for fmt in COLOR_FORMATS {
-        for ty in ALL_TYPES {
+        for ty in PixelType::ALL {
             if check_format_type(fmt, ty).is_err() {
                 continue;
             }
@@ -321,22 +299,6 @@ fn empty_images_are_fine_with_no_data() {
     assert!(idx.is_empty());
 }
 
-const ALL_FORMATS: [PixelFormat; 13] = [
-    ColorIndex,
-    StencilIndex,
-    DepthComponent,
-    Red,
-    Green,
-    Blue,
-    Alpha,
-    Rgb,
-    Rgba,
-    Bgr,
-    Bgra,
-    Luminance,
-    LuminanceAlpha,
-];
-
 #[test]
 fn random_stores_and_sizes_never_panic() {
     // Each call either succeeds or fails cleanly; with data of exactly image_extent bytes every
@@ -354,8 +316,8 @@ fn random_stores_and_sizes_never_panic() {
             skip_images: pick(2) as i32,
             alignment: [1, 2, 4, 8][pick(4)],
         };
-        let fmt = ALL_FORMATS[pick(13)];
-        let ty = ALL_TYPES[pick(20)];
+        let fmt = PixelFormat::ALL[pick(13)];
+        let ty = PixelType::ALL[pick(20)];
         let (w, h, d) = (pick(6) as i32, pick(4) as i32, pick(3) as i32);
         let legal = check_format_type(fmt, ty).is_ok();
         let n = match image_extent(&store, fmt, ty, w, h, d) {

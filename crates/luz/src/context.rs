@@ -385,9 +385,11 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         let mut lists = lock(&self.shared.lists);
-        // Only the names in use: the range may span most of the name space.
-        let end = list.saturating_add(range as u32);
-        let used: Vec<u32> = lists.names.range(list..end).map(|(&n, _)| n).collect();
+        // Only the names in use: the range may span most of the name space, up to its last name.
+        let used: Vec<u32> = match list.checked_add(range as u32) {
+            Some(end) => lists.names.range(list..end).map(|(&n, _)| n).collect(),
+            None => lists.names.range(list..).map(|(&n, _)| n).collect(),
+        };
         for n in used {
             lists.remove(n);
         }
@@ -438,6 +440,12 @@ mod tests {
         assert!(c.is_list(1) && !c.is_list(2) && !c.is_list(3));
         c.delete_lists(u32::MAX - 2, 100).unwrap();
         assert!(c.is_list(1));
+        // The last name of the name space is deleted too (found by fuzz/ target dlist).
+        c.new_list(u32::MAX, ListMode::Compile).unwrap();
+        c.end_list().unwrap();
+        assert!(c.is_list(u32::MAX));
+        c.delete_lists(u32::MAX, 1).unwrap();
+        assert!(!c.is_list(u32::MAX));
     }
 
     #[test]

@@ -300,6 +300,10 @@ fn unpack_bytes(
         if data.len() < layout.end {
             return Err(GlError::InvalidOperation);
         }
+        // An empty image reads nothing: its skips may point past the (empty) client bytes.
+        if w * h * d == 0 {
+            return Ok(Pixels::Rgba8(Vec::new()));
+        }
         let mut out = Vec::new();
         out.try_reserve_exact(w * h * d)
             .map_err(|_| GlError::OutOfMemory)?;
@@ -1125,6 +1129,17 @@ mod tests {
         let r = c.tex_image(a, data);
         c.record(r);
         c.take_error()
+    }
+
+    #[test]
+    fn an_empty_image_with_skips_reads_nothing() {
+        // Found by the fuzz target teximage: width 0 with SKIP_PIXELS 1 sliced the empty client
+        // bytes from byte 4 and panicked (GL_OUT_OF_MEMORY at the boundary).
+        let mut c = ctx();
+        c.pixel_store(luz_pixel::Direction::Unpack, luz_pixel::PixelStoreParam::SkipPixels, 1).unwrap();
+        for (w, h) in [(0, 1), (0, 3), (2, 0)] {
+            assert_eq!(tex_image(&mut c, args2d(w, h), Some(&[])), None, "{w} x {h}");
+        }
     }
 
     fn sub2d(x: i32, y: i32, w: i32, h: i32) -> TexSubImageArgs {

@@ -487,6 +487,8 @@ fn check_transfer(v: &Values, t: &PixelTransfer, maps: &PixelMaps) {
                 for i in 0..4 {
                     if t.map_color {
                         assert!((0.0..=1.0).contains(&q[i]), "mapped colour outside [0, 1]");
+                    } else if t.is_identity_rgba() {
+                        assert!(same_bits(q[i], p[i]), "an identity transfer changed a colour");
                     } else {
                         assert!(same_bits(q[i], p[i] * t.scale[i] + t.bias[i]), "scale and bias");
                     }
@@ -497,7 +499,8 @@ fn check_transfer(v: &Values, t: &PixelTransfer, maps: &PixelMaps) {
             let mut out = z.clone();
             transfer_depth(t, &mut out);
             for (a, b) in z.iter().zip(&out) {
-                assert!(same_bits(*b, a * t.depth_scale + t.depth_bias), "depth scale and bias");
+                let want = if t.is_identity_depth() { *a } else { a * t.depth_scale + t.depth_bias };
+                assert!(same_bits(*b, want), "depth scale and bias");
             }
         }
         Values::Index(idx) => {

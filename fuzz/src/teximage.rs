@@ -433,7 +433,8 @@ fn copy_tex_image(c: &mut Context, inp: &mut Input) {
         let img = tex.image(face, lvl as usize).expect("the copied image");
         assert_eq!((img.width, img.height), (rect[2] as usize, rect[3] as usize), "glCopyTexImage size");
     });
-    let inside = rect[0] >= 0 && rect[1] >= 0 && rect[0] + rect[2] <= WIDTH as i32 && rect[1] + rect[3] <= HEIGHT as i32;
+    let r = rect.map(i64::from);
+    let inside = r[0] >= 0 && r[1] >= 0 && r[0] + r[2] <= WIDTH as i64 && r[1] + r[3] <= HEIGHT as i64;
     let eight_bit = matches!(ifmt, Some(InternalFormat::Rgba8 | InternalFormat::Rgba));
     if inside && eight_bit && b == 0 && c.state.pixel_transfer.is_identity_rgba() {
         let (f, t) = (PixelFormat::Rgba, PixelType::UnsignedByte);

@@ -233,14 +233,27 @@ fn object_of(c: &Context, t: ImageTarget) -> Option<(TextureTarget, usize)> {
     .filter(|_| !c.in_begin_end())
 }
 
-/// The bound object of `target`, as a value (compared whole before and after a failing command).
-fn snapshot(c: &Context, target: TextureTarget) -> String {
-    let obj = c.bound_texture(target);
-    let tex = obj.read().expect("an unpoisoned texture lock");
-    format!("{:?}", *tex)
+/// A texture object as a value, compared whole: images by value, parameters by their printed
+/// form when plain equality fails (a NaN LOD is not equal to itself).
+struct Snapshot(Texture);
+
+impl PartialEq for Snapshot {
+    fn eq(&self, other: &Snapshot) -> bool {
+        let (a, b) = (&self.0, &other.0);
+        let images = |f: usize| (0..a.target.max_levels()).all(|l| a.image(f, l) == b.image(f, l));
+        a == b
+            || (a.target == b.target
+                && format!("{:?}", a.params) == format!("{:?}", b.params)
+                && (0..a.target.faces()).all(images))
+    }
 }
 
-fn all_snapshots(c: &Context) -> Vec<String> {
+/// The bound object of `target` on the active unit, as a value.
+fn snapshot(c: &Context, target: TextureTarget) -> Snapshot {
+    with_texture(c, target, |tex| Snapshot(tex.clone()))
+}
+
+fn all_snapshots(c: &Context) -> Vec<Snapshot> {
     TARGETS.iter().map(|&t| snapshot(c, t)).collect()
 }
 

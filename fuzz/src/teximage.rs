@@ -373,7 +373,8 @@ fn tex_image(c: &mut Context, inp: &mut Input) {
     }
 }
 
-/// Section 3.8.8: the levels above `base` down to 1 x 1 were generated, each half the last.
+/// Section 3.8.8: the levels above `base` down to 1 x 1 (or TEXTURE_MAX_LEVEL) were generated,
+/// each half the last.
 fn check_mipmaps(c: &Context, tt: TextureTarget, face: usize, base: usize, a: &TexImageArgs) {
     with_texture(c, tt, |tex| {
         let img = tex.image(face, base).expect("the base image");
@@ -384,7 +385,9 @@ fn check_mipmaps(c: &Context, tt: TextureTarget, face: usize, base: usize, a: &T
             return;
         }
         let mut level = base;
-        while inner.iter().any(|&n| n > 1) && level + 1 < tt.max_levels() {
+        // Levels base + 1 ..= min(p, TEXTURE_MAX_LEVEL) are generated.
+        let last = (tex.params.max_level as usize).min(tt.max_levels() - 1);
+        while inner.iter().any(|&n| n > 1) && level < last {
             inner = inner.map(|n| (n / 2).max(1));
             level += 1;
             let m = tex.image(face, level).unwrap_or_else(|| panic!("mipmap level {level} missing: {a:?}"));

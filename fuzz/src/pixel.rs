@@ -42,7 +42,7 @@ const MAPS: [PixelMap; 10] = [
 ];
 
 /// Images up to this many pixels are unpacked; larger (absurd) sizes only check the size logic.
-const MAX_PIXELS: i64 = 1 << 14;
+const MAX_PIXELS: i128 = 1 << 14;
 
 /// A pixel store as a program could leave it, and sometimes as `PixelStore::set` never would
 /// (negative fields, a bad alignment), which the layout must refuse on its own.
@@ -558,7 +558,7 @@ pub fn run(data: &[u8]) {
     let got = image_extent(&store, format, ty, w, h, d);
     assert_eq!(got, expected, "image_extent of {format:?} {ty:?} {w}x{h}x{d} {store:?}");
 
-    let pixels = w as i64 * h as i64 * d as i64;
+    let pixels = w as i128 * h as i128 * d as i128;
     let extent = match expected {
         Ok(e) if pixels <= MAX_PIXELS && e <= 1 << 22 => e,
         // Too large to touch, or an error: a tiny buffer must be refused without allocating.

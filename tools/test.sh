@@ -10,7 +10,11 @@
 #     Xvfb) and the piglit tests named in tests/piglit-must-pass.txt on luz's libGL.so.1, through
 #     the runner and test list of $LUZ_CONFORMANCE (default ../shared/conformance beside the checkout); each must
 #     pass. Needs the Debian packages piglit, xvfb, mesa-utils, freeglut3-dev and PyOpenGL;
-#  6. runs the fuzzer's short run and its regression programs (tests/fuzz/run --short).
+#  6. runs the robustness stages of issue 12: the programs under memory limits (tests/robust/run),
+#     threads racing and sharing (tests/soak/run, 20 s), the fuzzer's short run and its regression
+#     programs (tests/fuzz/run --short) and the coverage-guided targets (fuzz/run --short);
+#  7. checks the ABI (tests/abi/run): every name of the system's libGL.so.1, libOpenGL.so.0 and
+#     libOSMesa.so.8 is exported, and the GL programs of a set of Debian packages load on luz.
 # The last line is `N passed, N failed` over all of it.
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,6 +22,7 @@ cd "$top"
 
 need_pkgs=()
 command -v cc >/dev/null 2>&1 || need_pkgs+=(build-essential)
+command -v c++ >/dev/null 2>&1 || need_pkgs+=(g++)
 [ -e /usr/include/GL/osmesa.h ] && ls /usr/lib/*/libOSMesa.so >/dev/null 2>&1 || need_pkgs+=(libosmesa6-dev)
 ls /usr/lib/*/piglit/bin/two-sided-lighting >/dev/null 2>&1 || need_pkgs+=(piglit)
 command -v Xvfb >/dev/null 2>&1 || need_pkgs+=(xvfb)
@@ -146,21 +151,38 @@ else
   failed=$((failed + pf))
 fi
 
-echo "== fuzz: the short run (tests/fuzz/run --short, about 2 minutes) and tests/fuzz/regress"
+# A stage whose runner ends with `N passed, N failed`: its counts join the total; a runner that
+# failed without saying so, or said nothing, is one failure.
+stage() {
+  local name=$1
+  shift
+  echo "== $name: $*"
+  "$@" 2>&1 | tee "$log"
+  local status=${PIPESTATUS[0]}
+  local line sp sf
+  line=$(grep -E '^[0-9]+ passed, [0-9]+ failed' "$log" | tail -1)
+  sp=$(echo "$line" | awk '{ print $1 + 0 }')
+  sf=$(echo "$line" | awk '{ print $3 + 0 }')
+  if [ -z "$line" ] || { [ "$status" != 0 ] && [ "$sf" = 0 ]; }; then
+    sf=$((sf + 1))
+  fi
+  echo "$name: $sp passed, $sf failed"
+  passed=$((passed + sp))
+  failed=$((failed + sf))
+}
+
+# Memory limits: 10 M vertices, huge lists and buffers under RLIMIT_AS (issue 12).
+stage robust tests/robust/run --no-build
+# Threads: make-current races and 8 contexts on 8 threads for 20 s, frames checked byte for byte.
+stage soak tests/soak/run --no-build --seconds 20
 # Random GL call sequences on luz, OSMesa and GLX (under an Xvfb the runner starts), one process
 # per seed; every seed that aborts, crashes, panics, hangs or reaches 1 GiB is a failure, and so is
 # every regression program that does not exit cleanly.
-tests/fuzz/run --short 2>&1 | tee "$log"
-fuzz_status=${PIPESTATUS[0]}
-fline=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -1)
-fp=$(echo "$fline" | awk '{ print $1 + 0 }')
-ff=$(echo "$fline" | awk '{ print $3 + 0 }')
-if [ -z "$fline" ] || { [ "$fuzz_status" != 0 ] && [ "$ff" = 0 ]; }; then
-  ff=$((ff + 1))
-fi
-echo "fuzz: $fp passed, $ff failed"
-passed=$((passed + fp))
-failed=$((failed + ff))
+stage fuzz tests/fuzz/run --short
+# The coverage-guided targets (pixel unpacking, display-list replay, texture images), 2 minutes.
+stage fuzz-targets fuzz/run --short
+# The whole ABI and the Debian programs that must load on it.
+stage abi tests/abi/run
 
 rm -f "$log" "$plist"
 

@@ -53,6 +53,10 @@ use luz_raster::Rect;
 
 /// The largest image (in pixels) luz unpacks or copies: beyond, GL_OUT_OF_MEMORY.
 const MAX_IMAGE_PIXELS: u64 = 1 << 28;
+/// The most pixels of a glDrawPixels image luz unpacks: 4096 x 4096, whose RGBA floats take
+/// 256 MiB. The image is unpacked whole before it is drawn, so a larger one is GL_OUT_OF_MEMORY
+/// rather than several GiB (Mesa draws such images; README says luz does not).
+const MAX_UNPACKED_PIXELS: usize = 1 << 24;
 
 /// The values of an unpacked image, before pixel transfer.
 #[derive(Clone, Debug, PartialEq)]
@@ -269,6 +273,9 @@ impl Context {
         format: PixelFormat,
         ty: PixelType,
     ) -> GlResult<usize> {
+        // Between glBegin and glEnd the command is an error and reads nothing (the program cannot
+        // query the unpack state there to size its buffer, so no extent may be trusted).
+        self.outside_begin_end()?;
         checked_size(w, h)?;
         check_format_type(format, ty)?;
         let store = self.state.pixel_store.unpack.for_2d();
@@ -287,6 +294,9 @@ impl Context {
     ) -> GlResult<PixelImage> {
         let (width, height) = checked_size(w, h)?;
         check_format_type(format, ty)?;
+        if width * height > MAX_UNPACKED_PIXELS {
+            return Err(GlError::OutOfMemory);
+        }
         let store = self.state.pixel_store.unpack.for_2d();
         let empty = width == 0 || height == 0;
         let data = match format {

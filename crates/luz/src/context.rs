@@ -249,6 +249,16 @@ impl Context {
         self.error.take()
     }
 
+    /// `Err(InvalidOperation)` between glBegin and glEnd when no list is being compiled: for the
+    /// commands that read the program's memory by the unpack state, which must read nothing there
+    /// (while compiling in GL_COMPILE_AND_EXECUTE the list keeps what they read, as in Mesa).
+    pub fn refuse_in_primitive(&self) -> GlResult {
+        if self.in_begin_end() && !self.is_compiling() {
+            return Err(GlError::InvalidOperation);
+        }
+        Ok(())
+    }
+
     /// `Err(InvalidOperation)` between glBegin and glEnd, where most commands are not allowed.
     #[inline]
     pub fn outside_begin_end(&self) -> GlResult {

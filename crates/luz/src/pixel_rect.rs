@@ -274,8 +274,9 @@ impl Context {
         ty: PixelType,
     ) -> GlResult<usize> {
         // Between glBegin and glEnd the command is an error and reads nothing (the program cannot
-        // query the unpack state there to size its buffer, so no extent may be trusted).
-        self.outside_begin_end()?;
+        // query the unpack state there to size its buffer, so no extent may be trusted), unless a
+        // list is compiled (GL_COMPILE_AND_EXECUTE): the list keeps the image, as Mesa's does.
+        self.refuse_in_primitive()?;
         checked_size(w, h)?;
         check_format_type(format, ty)?;
         let store = self.state.pixel_store.unpack.for_2d();

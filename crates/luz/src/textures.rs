@@ -562,7 +562,7 @@ impl Context {
     /// the command will fail (or is a proxy) and reads nothing.
     pub fn tex_image_extent(&self, a: &TexImageArgs) -> Option<usize> {
         // Between glBegin and glEnd nothing is read: the command is an error there.
-        if a.target.is_proxy() || self.in_begin_end() {
+        if a.target.is_proxy() || self.refuse_in_primitive().is_err() {
             return None;
         }
         let (shape, _, format, ty) = check_tex_image(a).ok()??;
@@ -664,9 +664,7 @@ impl Context {
 
     /// How many client bytes glTexSubImage reads for `a`; `None` when it reads nothing.
     pub fn tex_sub_image_extent(&self, a: &TexSubImageArgs) -> Option<usize> {
-        if self.in_begin_end() {
-            return None;
-        }
+        self.refuse_in_primitive().ok()?;
         let t = a.target.texture_target();
         let (_, Some(s)) = check_sub_region(t, a.level, a.size).ok()? else {
             return None;

@@ -171,7 +171,12 @@ static void rt_fill(uint64_t key, size_t n)
 
 /* Cost bookkeeping: every call ticks; lists being compiled add it to their own cost. */
 static void rt_cost(double w);
-static void rt_tick(void) { rt_cost(1.0); }
+static void rt_refresh_store(void);
+static void rt_tick(void)
+{
+    rt_cost(1.0);
+    rt_refresh_store();
+}
 
 /* ---- set-up ---- */
 
@@ -221,10 +226,25 @@ typedef struct {
     GLint row_length, skip_rows, skip_pixels, alignment, image_height, skip_images;
 } rt_store;
 
+/* The pixel store of the current context, as last read outside glBegin/glEnd (where glGet
+ * answers); one copy per context, keyed by rt_context_id(), since each context has its own. */
 static rt_store rt_store_of(int pack)
 {
-    static rt_store last[2] = {{0, 0, 0, 4, 0, 0}, {0, 0, 0, 4, 0, 0}};
-    rt_store *l = &last[pack ? 1 : 0];
+    enum { CONTEXTS = 8 };
+    static void *ids[CONTEXTS];
+    static rt_store last[CONTEXTS][2];
+    static int used;
+    void *id = rt_context_id ? rt_context_id() : NULL;
+    int c = 0;
+    while (c < used && ids[c] != id)
+        c++;
+    if (c == used) {
+        c = used < CONTEXTS ? used++ : CONTEXTS - 1;
+        ids[c] = id;
+        for (int p = 0; p < 2; p++)
+            last[c][p] = (rt_store){0, 0, 0, 4, 0, 0};
+    }
+    rt_store *l = &last[c][pack ? 1 : 0];
     rt_store st;
     st.row_length = rt_geti(pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH, l->row_length);
     st.skip_rows = rt_geti(pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS, l->skip_rows);
@@ -505,6 +525,17 @@ static int rt_arrays_ok(void);
 
 /* Whether the queries answer: not inside glBegin/glEnd, and a context is current. */
 static int rt_outside_begin(void) { return rt_geti(GL_CLIENT_ACTIVE_TEXTURE, -7) != -7; }
+
+/* Keeps rt_store_of's copy of the pixel store as it was before each call made outside
+ * glBegin/glEnd. Inside, glGet cannot answer, yet a list compiled in GL_COMPILE_AND_EXECUTE still
+ * reads client memory by the store there (luz and Mesa alike), so sizes come from this copy. */
+static void rt_refresh_store(void)
+{
+    if (rt_outside_begin()) {
+        rt_store_of(0);
+        rt_store_of(1);
+    }
+}
 
 /* Calls that can make an enabled array read a wild pointer (deleting a bound buffer object,
  * popping client state, enabling an array) are not made where the state cannot be read back, and
